@@ -13,7 +13,7 @@ struct OdometryMsg {
   Pose pose = Pose::Identity();
 };
 
-using SensorMessage = std::variant<OdometryMsg, LidarScan, DepthFrame, Detections2D>;
+using SensorMessage = std::variant<OdometryMsg, LidarScan, DepthFrame, ColorImage, Detections2D>;
 
 double stampOf(const SensorMessage& msg);
 

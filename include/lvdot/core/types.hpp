@@ -23,6 +23,12 @@ struct DepthFrame {
   cv::Mat depth;
 };
 
+// One color image: CV_8UC3 in BGR order (OpenCV's), full resolution of the color camera.
+struct ColorImage {
+  double stamp = 0.0;
+  cv::Mat image;
+};
+
 // A 2D detection in the color image.
 struct Detection2D {
   Box2 box;
@@ -30,9 +36,11 @@ struct Detection2D {
   std::string label = "person";
 };
 
+// One color frame's 2D detections (from YOLO, a det2d.jsonl replay or the simulator).
 struct Detections2D {
   double stamp = 0.0;
   std::vector<Detection2D> boxes;
+  int camera = 0;  // index of the color camera in the configuration's camera list
 };
 
 // Which sensors contributed to a 3D detection (bit mask).
