@@ -86,7 +86,16 @@ int runDemo(const DemoOptions& o) {
             << c.scans_no_pose << " skipped without pose), " << c.odometry << " odometry, "
             << c.non_finite_points << " non-finite points dropped; " << c.depth_frames
             << " depth frames (" << c.depth_processed << " processed, " << c.depth_no_pose
-            << " skipped without pose)\n\n"
+            << " skipped without pose)\n";
+  if (c.boxes_frames > 0 || c.color_images > 0)
+    std::cout << "color: " << c.boxes_processed << " frames of 2D boxes, " << c.persons
+              << " person confirmations, " << c.splits << " boxes split\n";
+  if (run.pipeline_mode == Mode::kFused)
+    std::cout << "fusion: " << c.visual_fused << " visual boxes fused, " << c.visual_dropped
+              << " dropped as unconfirmed, " << c.visual_kept << " kept outside LiDAR coverage; "
+              << c.frames_out << " frames out (" << c.frames_extrapolated
+              << " camera-rate frames carried forward)\n";
+  std::cout << "\n"
             << "Per-stage timing (this machine, single thread)\n"
             << formatTimingTable(run.timings) << "\n"
             << "Accuracy against whole-object truth (" << truth.size() << " frames)\n"

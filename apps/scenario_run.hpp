@@ -17,6 +17,7 @@ struct ScenarioRun {
   nlohmann::json meta;
   StageTimings timings;
   PipelineCounters counters;
+  Mode pipeline_mode = Mode::kLidar;
   FrameSnapshot picture;  // the frame at half the duration
   sim::World world;
 };

@@ -92,7 +92,7 @@ TEST(SimSimulator, DifferentSeedGivesDifferentStream) {
 TEST(SimSimulator, EveryPresetRunsTwoSecondsInStampOrder) {
   for (const std::string& name : presetNames()) {
     Simulator sim(name, 3, defaultRig(), shortRun(2.0));
-    int counts[4] = {0, 0, 0, 0};
+    int counts[std::variant_size_v<SensorMessage>] = {};
     double last = 0.0;
     std::vector<double> scan_stamps;
     bool first = true;
@@ -110,7 +110,8 @@ TEST(SimSimulator, EveryPresetRunsTwoSecondsInStampOrder) {
     EXPECT_EQ(counts[0], 200) << name;  // odometry 100 Hz
     EXPECT_EQ(counts[1], 20) << name;   // LiDAR 10 Hz
     EXPECT_EQ(counts[2], 30) << name;   // depth 15 Hz
-    EXPECT_EQ(counts[3], 30) << name;   // detections 15 Hz
+    EXPECT_EQ(counts[3], 0) << name;    // no color images (the simulated detector gives boxes)
+    EXPECT_EQ(counts[4], 30) << name;   // detections 15 Hz
     EXPECT_LT(last, 1700000002.0);
     ASSERT_EQ(sim.truth().size(), 20u);
     for (std::size_t i = 0; i < scan_stamps.size(); ++i)

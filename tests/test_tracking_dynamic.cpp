@@ -117,7 +117,8 @@ TEST(TrackingDynamic, PersonFlagMakesDynamicAndPerson) {
     const Obstacle* other = nearest(out, {2, 2, 0.85});
     if (i == 0) id = p->id;
     EXPECT_EQ(p->id, id);
-    EXPECT_TRUE(p->dynamic && p->person) << "frame " << i;
+    // Confirmed at the second match (person_votes 2), and for good after the last.
+    EXPECT_EQ(p->dynamic && p->person, i >= 1) << "frame " << i;
     EXPECT_FALSE(other->dynamic || other->person) << "frame " << i;
     EXPECT_NE(byId(out, other->id), nullptr);
   }

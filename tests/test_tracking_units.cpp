@@ -230,14 +230,24 @@ TEST(TrackingDynamicVote, ForceDynamicOnFlickeringCandidacy) {
   EXPECT_TRUE(s.dynamic);
 }
 
-TEST(TrackingDynamicVote, PersonIsDynamicAtOnceAndStays) {
-  const DynamicConfig cfg;
+TEST(TrackingDynamicVote, PersonIsDynamicOnTheSecondMatchAndStays) {
+  const DynamicConfig cfg;  // person_votes 2 of person_window 5
   DynamicState s;
+  vote(s, false, true, cfg);
+  EXPECT_FALSE(s.dynamic || s.person);  // one match may be a spurious 2D box
+  vote(s, false, false, cfg);
   vote(s, false, true, cfg);
   EXPECT_TRUE(s.dynamic);
   EXPECT_TRUE(s.person);
   for (int i = 0; i < 40; ++i) vote(s, false, false, cfg);
   EXPECT_TRUE(s.dynamic && s.person);
+}
+
+TEST(TrackingDynamicVote, PersonMatchesTooFarApartDoNotConfirm) {
+  const DynamicConfig cfg;
+  DynamicState s;
+  for (int i = 0; i < 30; ++i) vote(s, false, i % 5 == 0, cfg);  // one match per 5 frames
+  EXPECT_FALSE(s.person || s.dynamic);
 }
 
 TEST(TrackingDynamicVote, CandidateNeedsSpeedAndDisplacement) {

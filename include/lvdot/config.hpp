@@ -10,6 +10,7 @@
 #include "lvdot/depth/ensemble.hpp"
 #include "lvdot/depth/udepth_config.hpp"
 #include "lvdot/detection/whole_box.hpp"
+#include "lvdot/fusion/fusion.hpp"
 #include "lvdot/lidar/lidar_detector.hpp"
 #include "lvdot/tracking/tracker.hpp"
 
@@ -44,6 +45,14 @@ struct RigConfig {
 struct PipelineConfig {
   std::string world_frame = "map";
   double max_pose_gap = 0.1;  // s, a sensor message with no body pose this close is skipped
+  // Multi-rate fusion is by stamp: a fusion tick (a LiDAR scan; a depth frame in camera
+  // mode) waits until the input has reached its stamp plus this, so that camera data of a
+  // close stamp that arrives later is still used. It is the latency fusion adds.
+  double sync_window = 0.05;     // s
+  double max_visual_gap = 0.05;  // s, a depth frame this close to a LiDAR scan is fused with it
+  // 2D boxes this far from the tick's stamp are stale and ignored (the reference keeps the
+  // last YOLO result forever). About 1.5 frames of a 15 Hz detector.
+  double boxes_lifetime = 0.1;  // s
 };
 
 struct Config {
@@ -55,6 +64,7 @@ struct Config {
   DepthDetectorConfig depth;
   UDepthConfig udepth;
   EnsembleConfig ensemble;
+  FusionConfig fusion;
   TrackerConfig tracker;
   AssociationConfig association;
   KalmanConfig kalman;

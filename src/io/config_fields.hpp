@@ -45,6 +45,12 @@ void visitPipeline(PipelineConfig& c, V& v) {
   v.field("world_frame", c.world_frame, "frame of the output boxes");
   v.field("max_pose_gap", c.max_pose_gap, "s, skip sensor messages with no pose this close",
           kPositive);
+  v.field("sync_window", c.sync_window, "s, a fusion tick waits this long for camera data",
+          kNonNegative);
+  v.field("max_visual_gap", c.max_visual_gap, "s, a depth frame this close joins a LiDAR tick",
+          kNonNegative);
+  v.field("boxes_lifetime", c.boxes_lifetime, "s, older 2D boxes are stale and ignored",
+          kNonNegative);
 }
 
 template <class V>
@@ -174,6 +180,30 @@ void visitEnsemble(EnsembleConfig& c, V& v) {
 }
 
 template <class V>
+void visitFusion(FusionConfig& c, V& v) {
+  v.field("iou_threshold", c.iou_threshold, "3D IoU a visual and a LiDAR box must exceed", kUnit);
+  v.field("keep_unconfirmed_visual", c.keep_unconfirmed_visual,
+          "keep visual boxes no LiDAR box confirms inside its coverage (the reference)");
+  v.field("fused_box", c.fused_box, "enclosing (the paper), points (re-estimated) or lidar");
+  v.field("person_iou", c.person_iou, "2D IoU of a reprojected box and a person box", kUnit);
+  v.field("split_coverage", c.split_coverage,
+          "fraction of a person box inside a reprojected box for the split", kUnit);
+  v.field("split_max_overlap", c.split_max_overlap,
+          "column overlap above which a person box is behind another (no split)", kUnit);
+  v.field("split_min_points", c.split_min_points, "points each split part keeps", Range{1, 1e6});
+  LidarCoverage& l = c.lidar_coverage;
+  v.field("lidar_min_range", l.min_range, "m, nearer boxes are outside the LiDAR's coverage",
+          kNonNegative);
+  v.field("lidar_max_range", l.max_range, "m, farther boxes are outside its coverage", kPositive);
+  v.field("lidar_min_elevation_deg", l.min_elevation_deg, "lower edge of the beams",
+          Range{-90, 90});
+  v.field("lidar_max_elevation_deg", l.max_elevation_deg, "upper edge of the beams",
+          Range{-90, 90});
+  v.field("lidar_min_visible_height", l.min_visible_height,
+          "m of a box's height in the beams for the LiDAR to see it", kNonNegative);
+}
+
+template <class V>
 void visitTracker(TrackerConfig& c, V& v) {
   v.field("max_missed", c.max_missed, "frames a track coasts on prediction before it dies",
           Range{0, 1000});
@@ -243,6 +273,8 @@ void visitDynamic(DynamicConfig& c, V& v) {
           Range{1, 100000});
   v.field("hold_on_speed", c.hold_on_speed, "once dynamic, speed alone keeps it a candidate");
   v.field("person_is_dynamic", c.person_is_dynamic, "a 2D-confirmed person is dynamic");
+  v.field("person_votes", c.person_votes, "2D person matches that confirm a person", Range{1, 64});
+  v.field("person_window", c.person_window, "... within this many observed frames", Range{1, 64});
 }
 
 template <class V>
@@ -255,6 +287,7 @@ void visitConfig(Config& c, V& v) {
   v.section("depth", [&] { visitDepth(c.depth, v); });
   v.section("udepth", [&] { visitUDepth(c.udepth, v); });
   v.section("ensemble", [&] { visitEnsemble(c.ensemble, v); });
+  v.section("fusion", [&] { visitFusion(c.fusion, v); });
   v.section("tracker", [&] { visitTracker(c.tracker, v); });
   v.section("association", [&] { visitAssociation(c.association, v); });
   v.section("kalman", [&] { visitKalman(c.kalman, v); });

@@ -127,6 +127,21 @@ class Loader {
     if (!n.IsScalar()) throw ConfigError(key, "expected a string, got " + describe(n));
     v = n.Scalar();
   }
+  static void read(const YAML::Node& n, const std::string& key, FusedBox& v, const Range&) {
+    const std::string s = n.IsScalar() ? n.Scalar() : "";
+    const auto parsed = parseFusedBox(s);
+    if (!parsed) throw ConfigError(key, "expected enclosing, points or lidar, got " + describe(n));
+    v = *parsed;
+  }
+  static void read(const YAML::Node& n, const std::string& key, std::vector<std::string>& v,
+                   const Range&) {
+    if (!n.IsSequence()) throw ConfigError(key, "expected a list of strings, got " + describe(n));
+    v.clear();
+    for (const YAML::Node& item : n) {
+      if (!item.IsScalar()) throw ConfigError(key, "expected a list of strings");
+      v.push_back(item.Scalar());
+    }
+  }
   static void read(const YAML::Node& n, const std::string& key, Eigen::Vector3d& v,
                    const Range& r) {
     const auto x = readList(n, key, 3, r);
@@ -206,6 +221,12 @@ class Dumper {
   static std::string format(std::uint64_t v) { return std::to_string(v); }
   static std::string format(bool v) { return v ? "true" : "false"; }
   static std::string format(const std::string& v) { return quote(v); }
+  static std::string format(FusedBox v) { return toString(v); }
+  static std::string format(const std::vector<std::string>& v) {
+    std::string s = "[";
+    for (std::size_t i = 0; i < v.size(); ++i) s += (i ? ", " : "") + quote(v[i]);
+    return s + "]";
+  }
   template <class It>
   static std::string list(It begin, It end) {
     std::string s = "[";
@@ -244,6 +265,13 @@ void checkRelations(const Config& c) {
     throw ConfigError("udepth.min_depth", "must be less than udepth.max_depth");
   if (c.udepth.blur_columns % 2 == 0) throw ConfigError("udepth.blur_columns", "must be odd");
   if (c.udepth.blur_bins % 2 == 0) throw ConfigError("udepth.blur_bins", "must be odd");
+  if (c.dynamic.person_votes > c.dynamic.person_window)
+    throw ConfigError("dynamic.person_votes", "must not exceed dynamic.person_window");
+  if (c.dynamic.rise_votes > c.dynamic.rise_window)
+    throw ConfigError("dynamic.rise_votes", "must not exceed dynamic.rise_window");
+  const LidarCoverage& cov = c.fusion.lidar_coverage;
+  if (cov.min_elevation_deg >= cov.max_elevation_deg)
+    throw ConfigError("fusion.lidar_min_elevation_deg", "must be less than the max elevation");
 }
 
 }  // namespace

@@ -47,7 +47,21 @@ nlohmann::json toJson(const PipelineCounters& c) {
           {"depth_processed", c.depth_processed},
           {"depth_skipped_no_pose", c.depth_no_pose},
           {"depth_skipped_out_of_order", c.depth_out_of_order},
-          {"frames_out", c.frames_out}};
+          {"color_images", c.color_images},
+          {"color_images_without_detector", c.color_images_undetected},
+          {"boxes_frames", c.boxes_frames},
+          {"boxes_processed", c.boxes_processed},
+          {"boxes_skipped_no_pose", c.boxes_no_pose},
+          {"boxes_skipped_out_of_order", c.boxes_out_of_order},
+          {"ticks_with_visual", c.ticks_with_visual},
+          {"ticks_with_boxes", c.ticks_with_boxes},
+          {"visual_fused", c.visual_fused},
+          {"visual_dropped", c.visual_dropped},
+          {"visual_kept", c.visual_kept},
+          {"splits", c.splits},
+          {"persons", c.persons},
+          {"frames_out", c.frames_out},
+          {"frames_extrapolated", c.frames_extrapolated}};
 }
 
 void writeJsonFile(const std::string& path, const nlohmann::json& value) {

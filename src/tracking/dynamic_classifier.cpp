@@ -24,8 +24,10 @@ bool isCandidate(double speed, std::optional<double> displaced, int hits,
 }
 
 void vote(DynamicState& state, bool candidate, bool person, const DynamicConfig& config) {
-  state.person = state.person || person;
-  candidate = candidate || person;
+  state.person_matches = (state.person_matches << 1) | (person ? 1u : 0u);
+  state.person =
+      state.person || votesIn(state.person_matches, config.person_window) >= config.person_votes;
+  candidate = candidate || state.person;
   state.candidates = (state.candidates << 1) | (candidate ? 1u : 0u);
   state.frames_since_candidate =
       candidate ? 0 : std::min(state.frames_since_candidate + 1, 1 << 20);

@@ -1,16 +1,27 @@
 #pragma once
 // The LV-DOT pipeline: stamped sensor messages in, tracked obstacles out, with per-stage
 // timings. It composes the stages; it owns no I/O, threads or timers.
+//
+// Multi-rate input is fused by stamp. Each sensor message first waits for the body pose at
+// its stamp and then goes through its detector (LiDAR, visual depth, color). The results
+// meet at fusion ticks — each LiDAR scan (each depth frame in camera mode) — that wait
+// `sync_window` of input time for camera results of a close stamp. Between LiDAR ticks,
+// each depth frame's stamp also gets an output frame, the tracks carried forward, so the
+// output runs at least at the camera's rate.
 #include <deque>
+#include <memory>
 #include <optional>
 #include <string>
 #include <vector>
 
+#include "lvdot/color/detector_2d.hpp"
 #include "lvdot/config.hpp"
 #include "lvdot/core/messages.hpp"
 #include "lvdot/core/timing.hpp"
 #include "lvdot/depth/visual_depth_detector.hpp"
+#include "lvdot/fusion/fusion.hpp"
 #include "lvdot/lidar/lidar_detector.hpp"
+#include "lvdot/pipeline/pipeline_state.hpp"
 #include "lvdot/tracking/tracker.hpp"
 
 namespace lvdot {
@@ -20,44 +31,17 @@ enum class Mode { kLidar, kCamera, kFused };
 Mode parseMode(const std::string& name);
 std::string toString(Mode mode);
 
-// What the run saw and skipped, for its summary.
-struct PipelineCounters {
-  long odometry = 0, odometry_rejected = 0;  // rejected: out of order or non-finite
-  long scans = 0, scans_processed = 0, scans_no_pose = 0, scans_out_of_order = 0;
-  long non_finite_points = 0;
-  long depth_frames = 0, depth_processed = 0, depth_no_pose = 0, depth_out_of_order = 0;
-  long frames_out = 0;
-};
-
-// The last processed depth frame's intermediate results, for debug pictures.
-struct DepthSnapshot {
-  double stamp = 0.0;
-  cv::Mat depth;  // the image (CV_32FC1 metres)
-  Pose world_from_camera = Pose::Identity();
-  std::vector<Detection> dbscan;    // the DBSCAN detector's boxes
-  UDepthResult udepth;              // the U-depth detector's boxes, regions and map
-  std::vector<Detection> ensemble;  // what the ensemble kept
-};
-
-// The last processed frame (LiDAR scan or, in camera mode, depth frame).
-struct FrameSnapshot {
-  double stamp = 0.0;
-  Pose body = Pose::Identity();
-  Cloud cloud;  // filtered world cloud
-  std::vector<Detection> detections;
-  ObstacleFrame obstacles;
-  DepthSnapshot depth;  // the newest depth frame's (empty in LiDAR mode)
-};
-
 class Pipeline {
  public:
-  Pipeline(const Config& config, Mode mode);
+  // `color` runs on ColorImage messages (null: color images are counted and ignored;
+  // Detections2D messages from a replay or the simulator are used either way).
+  Pipeline(const Config& config, Mode mode, std::unique_ptr<Detector2D> color = nullptr);
 
-  // Feeds one message; messages should come in stamp order. A sensor message waits until
-  // the body pose at its stamp is known (an odometry message at or after it), so it is
-  // never transformed with a stale pose. Returns the obstacle frames completed.
+  // Feeds one message; messages should come in stamp order. Returns the obstacle frames
+  // completed. Throws std::invalid_argument for a color image whose size differs from the
+  // color camera's intrinsics (and DepthFormatError for such a depth frame).
   std::vector<ObstacleFrame> process(const SensorMessage& message);
-  // Processes whatever still waits for a pose (end of input).
+  // Processes whatever still waits (end of input).
   std::vector<ObstacleFrame> flush();
 
   const StageTimings& timings() const { return timings_; }
@@ -66,21 +50,50 @@ class Pipeline {
   Mode mode() const { return mode_; }
 
  private:
-  std::vector<ObstacleFrame> drain(bool all);
-  std::optional<ObstacleFrame> processLidar(const LidarScan& scan);
-  std::optional<ObstacleFrame> processDepth(const DepthFrame& frame);
-  ObstacleFrame track(double stamp, DetectionFrame frame, const Cloud& cloud);
+  struct Tick {  // a frame of detections waiting for its fusion
+    double stamp = 0.0;
+    Pose body = Pose::Identity();
+    Eigen::Vector3d origin = Eigen::Vector3d::Zero();
+    std::vector<Detection> detections;
+    Cloud cloud;
+  };
+  struct VisualFrame {  // a depth frame's boxes, for the LiDAR tick nearest in stamp
+    double stamp = 0.0;
+    std::vector<Detection> detections;
+  };
+  struct BoxesFrame {  // a color frame's person boxes with the camera's pose
+    double stamp = 0.0;
+    CameraView view;
+  };
+
+  void drain(bool all, std::vector<ObstacleFrame>& out);
+  void runDetector(const SensorMessage& msg);
+  void detectLidar(const LidarScan& scan);
+  void detectDepth(const DepthFrame& frame);
+  void detectColor(const ColorImage& image);
+  void addBoxes(const Detections2D& boxes);
+  ObstacleFrame fuseAndTrack(Tick tick);
+  std::vector<CameraView> viewsNear(double stamp) const;
+  void emitCameraTicks(double before, std::vector<ObstacleFrame>& out);
+  bool tickReady(const Tick& tick, bool all) const;
 
   Config config_;
   Mode mode_;
   SensorRig rig_;
   LidarDetector lidar_;
   VisualDepthDetector depth_;
+  std::unique_ptr<Detector2D> color_;
   Tracker tracker_;
   PoseBuffer poses_;
   std::deque<SensorMessage> waiting_;  // sensor messages waiting for their pose
-  double last_scan_stamp_ = -1e300;
-  double last_depth_stamp_ = -1e300;
+  std::deque<Tick> ticks_;             // detections waiting for their fusion tick
+  std::deque<VisualFrame> visual_;     // recent depth results (fused mode), bounded
+  std::deque<BoxesFrame> boxes_;       // recent 2D boxes, bounded
+  std::deque<double> camera_ticks_;    // depth stamps still owed an output frame
+  ObstacleFrame last_output_;
+  bool have_output_ = false;
+  double newest_stamp_ = -1e300;  // the input's progress
+  double last_scan_stamp_ = -1e300, last_depth_stamp_ = -1e300, last_color_stamp_ = -1e300;
   StageTimings timings_;
   PipelineCounters counters_;
   FrameSnapshot last_;

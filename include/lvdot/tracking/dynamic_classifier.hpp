@@ -50,15 +50,21 @@ struct DynamicConfig {
   // label after `consistency` frames.
   bool hold_on_speed = true;
   bool person_is_dynamic = true;  // a track the 2D check confirmed as a person is dynamic
+  // The 2D check confirms a person after person_votes of the track's last person_window
+  // observed frames matched a person box. One match is not enough: a spurious 2D box, or
+  // a person's box while they pass in front of a pillar, would label the pillar for good.
+  int person_votes = 2;
+  int person_window = 5;  // at most 64
 };
 
 // Per-track voting state. The history is a bit mask of the last 64 observed frames (bit 0 =
 // newest), bounded by construction.
 struct DynamicState {
   std::uint64_t candidates = 0;
+  std::uint64_t person_matches = 0;  // frames whose detection matched a 2D person box
   int frames_since_candidate = 1 << 20;
   bool dynamic = false;
-  bool person = false;  // confirmed by the 2D check at least once
+  bool person = false;  // confirmed by the 2D check (person_votes in person_window), for good
 };
 
 // Is the track a candidate this frame? `displaced` is the displaced fraction of its points,

@@ -1,0 +1,100 @@
+// The pipeline's per-sensor stages: each message, once its pose is known, goes through its
+// detector; the results wait for their fusion tick (pipeline.cpp).
+#include "lvdot/pipeline/pipeline.hpp"
+
+namespace lvdot {
+
+namespace {
+// Bounds on the camera results kept for ticks (far more than sync_window needs at 30 Hz).
+constexpr std::size_t kMaxVisualFrames = 8;
+constexpr std::size_t kMaxBoxesFrames = 16;
+}  // namespace
+
+void Pipeline::runDetector(const SensorMessage& msg) {
+  if (const auto* scan = std::get_if<LidarScan>(&msg)) detectLidar(*scan);
+  if (const auto* depth = std::get_if<DepthFrame>(&msg)) detectDepth(*depth);
+  if (const auto* image = std::get_if<ColorImage>(&msg)) detectColor(*image);
+  if (const auto* boxes = std::get_if<Detections2D>(&msg)) addBoxes(*boxes);
+}
+
+void Pipeline::detectLidar(const LidarScan& scan) {
+  if (!(scan.stamp > last_scan_stamp_)) {
+    ++counters_.scans_out_of_order;
+    return;
+  }
+  const auto body = poses_.at(scan.stamp, config_.pipeline.max_pose_gap);
+  if (!body) {
+    ++counters_.scans_no_pose;
+    return;
+  }
+  last_scan_stamp_ = scan.stamp;
+  ++counters_.scans_processed;
+  const Pose world_from_lidar = *body * rig_.body_to_lidar;
+  LidarDetections det;
+  {
+    ScopedTimer t(timings_, "lidar detection");
+    det = lidar_.detect(scan, world_from_lidar);
+  }
+  counters_.non_finite_points += static_cast<long>(det.non_finite);
+  ticks_.push_back(Tick{scan.stamp, *body, world_from_lidar.translation(),
+                        std::move(det.detections), std::move(det.cloud)});
+}
+
+void Pipeline::detectDepth(const DepthFrame& depth) {
+  if (!(depth.stamp > last_depth_stamp_)) {
+    ++counters_.depth_out_of_order;
+    return;
+  }
+  const auto body = poses_.at(depth.stamp, config_.pipeline.max_pose_gap);
+  if (!body) {
+    ++counters_.depth_no_pose;
+    return;
+  }
+  last_depth_stamp_ = depth.stamp;
+  ++counters_.depth_processed;
+  const Pose world_from_camera = *body * rig_.body_to_depth;
+  VisualDepthResult det;
+  {
+    ScopedTimer t(timings_, "depth detection");
+    det = depth_.detect(depth, rig_.depth, world_from_camera);
+  }
+  last_.depth = DepthSnapshot{depth.stamp,           depth.depth,           world_from_camera,
+                              std::move(det.dbscan), std::move(det.udepth), det.detections};
+  if (mode_ == Mode::kCamera) {
+    ticks_.push_back(Tick{depth.stamp, *body, world_from_camera.translation(),
+                          std::move(det.detections), std::move(det.cloud)});
+    return;
+  }
+  visual_.push_back(VisualFrame{depth.stamp, std::move(det.detections)});
+  if (visual_.size() > kMaxVisualFrames) visual_.pop_front();
+  camera_ticks_.push_back(depth.stamp);
+}
+
+void Pipeline::detectColor(const ColorImage& image) {
+  Detections2D boxes;
+  {
+    ScopedTimer t(timings_, "color detection");
+    boxes = color_->detect(image);
+  }
+  boxes.stamp = image.stamp;
+  addBoxes(boxes);
+}
+
+void Pipeline::addBoxes(const Detections2D& boxes) {
+  if (!(boxes.stamp > last_color_stamp_)) {
+    ++counters_.boxes_out_of_order;
+    return;
+  }
+  const auto body = poses_.at(boxes.stamp, config_.pipeline.max_pose_gap);
+  if (!body) {
+    ++counters_.boxes_no_pose;
+    return;
+  }
+  last_color_stamp_ = boxes.stamp;
+  ++counters_.boxes_processed;
+  CameraView view{rig_.color, (*body * rig_.body_to_color).inverse(), boxes.boxes};
+  boxes_.push_back(BoxesFrame{boxes.stamp, std::move(view)});
+  if (boxes_.size() > kMaxBoxesFrames) boxes_.pop_front();
+}
+
+}  // namespace lvdot
