@@ -2,6 +2,7 @@
 #include <filesystem>
 #include <iostream>
 #include <memory>
+#include <nlohmann/json.hpp>
 
 #include "commands.hpp"
 #include "lvdot/eval/metrics.hpp"
@@ -23,11 +24,12 @@ namespace {
 struct DemoOptions {
   std::string scenario = "office";
   std::uint64_t seed = 1;
-  std::string mode = "lidar";
+  std::string mode = "fused";
   std::string out = "lvdot-demo";
   std::string config;
   double duration = 20.0;
   bool debug_images = false;
+  bool ablation = false;
 };
 
 std::vector<Box3> structureOf(const sim::World& world) {
@@ -43,7 +45,28 @@ const TruthFrame* truthAt(const std::vector<TruthFrame>& truth, double stamp) {
   return nullptr;
 }
 
+// The three modes on the same scenario and seed, as the paper's Table I compares them.
+int runAblation(const DemoOptions& o) {
+  const Config config = o.config.empty() ? Config{} : loadConfig(o.config);
+  std::filesystem::create_directories(o.out);
+  std::vector<std::pair<std::string, EvalResult>> rows;
+  nlohmann::json report = nlohmann::json::object();
+  for (const Mode mode : {Mode::kCamera, Mode::kLidar, Mode::kFused}) {
+    const ScenarioRun run = runScenario(config, o.scenario, o.seed, mode, o.duration);
+    const EvalResult metrics = evaluate(run.truth, run.frames, EvalOptions{});
+    rows.emplace_back(toString(mode), metrics);
+    report[toString(mode)] = {{"metrics", toJson(metrics)}, {"timing", toJson(run.timings)}};
+  }
+  writeJsonFile(o.out + "/ablation.json", report);
+  std::cout << "lvdot demo --ablation: scenario " << o.scenario << ", seed " << o.seed << ", "
+            << o.duration << " s simulated per mode\n\n"
+            << "Accuracy against whole-object truth, per mode (the paper's Table I)\n"
+            << formatComparison(rows) << "\nwrote " << o.out << "/ablation.json\n";
+  return 0;
+}
+
 int runDemo(const DemoOptions& o) {
+  if (o.ablation) return runAblation(o);
   Config config = o.config.empty() ? Config{} : loadConfig(o.config);
   const Mode mode = parseMode(o.mode);
   if (o.debug_images) config.udepth.keep_map = true;
@@ -118,6 +141,8 @@ Command addDemoCommand(CLI::App& app) {
   app.add_option("--config", o->config, "YAML configuration read over the defaults");
   app.add_flag("--debug-images", o->debug_images,
                "also write depth_boxes.png and udepth.png (camera modes)");
+  app.add_flag("--ablation", o->ablation,
+               "run camera, lidar and fused modes on the scenario and compare them");
   app.add_option("--duration", o->duration, "seconds to simulate")
       ->capture_default_str()
       ->check(CLI::Range(0.5, 3600.0));

@@ -10,7 +10,7 @@ ScenarioRun runScenario(const Config& config, const std::string& scenario, std::
   sim::SimOptions options;
   options.duration = duration;
   options.depth.enabled = mode != Mode::kLidar;
-  options.color.enabled = mode == Mode::kFused;
+  options.color.enabled = mode != Mode::kLidar;  // the camera modes use the 2D boxes
   sim::Simulator simulator(scenario, seed, config.rig.toRig(), options);
   Pipeline pipeline(config, mode);
   ScenarioRun run;

@@ -38,7 +38,7 @@ std::string tempDir(const std::string& name) {
 TEST(Cli, ConfigDumpPrintsEveryStage) {
   const Result r = run("config --dump");
   EXPECT_EQ(r.code, 0);
-  for (const char* key : {"lidar:", "dbscan:", "whole_box:", "tracker:", "kalman:", "dynamic:"})
+  for (const char* key : {"lidar:", "dbscan:", "whole_box:", "fusion:", "tracker:", "kalman:", "dynamic:"})
     EXPECT_NE(r.output.find(key), std::string::npos) << key;
 }
 
@@ -99,4 +99,19 @@ TEST(Cli, CameraDemoWritesDebugImages) {
   EXPECT_NE(r.output.find("depth detection"), std::string::npos);
   for (const char* f : {"depth_boxes.png", "udepth.png", "bev.png"})
     EXPECT_TRUE(std::filesystem::file_size(dir + "/" + f) > 0) << f;
+}
+
+TEST(Cli, AblationComparesTheThreeModes) {
+  const std::string dir = tempDir("ablation");
+  const Result r = run("demo --ablation --scenario office --seed 2 --duration 3 --out " + dir);
+  ASSERT_EQ(r.code, 0) << r.output;
+  for (const char* row : {"\ncamera ", "\nlidar ", "\nfused "})
+    EXPECT_NE(r.output.find(row), std::string::npos) << row;
+  EXPECT_NE(r.output.find("err@0.7"), std::string::npos);
+  std::ifstream in(dir + "/ablation.json");
+  const nlohmann::json j = nlohmann::json::parse(in);
+  for (const char* mode : {"camera", "lidar", "fused"}) {
+    ASSERT_TRUE(j.contains(mode)) << mode;
+    EXPECT_EQ(j[mode]["metrics"]["thresholds"].size(), 3u);
+  }
 }

@@ -65,7 +65,7 @@ std::string formatComparison(const std::vector<std::pair<std::string, EvalResult
 
   std::string out = pad("method", name_width);
   for (double tau : taus) out += header("P", tau, 7) + header("R", tau, 7) + header("F1", tau, 8);
-  out += taus.empty() ? rightAlign("pos err", 12) : header("pos err", taus.front(), 12);
+  for (double tau : taus) out += header("err", tau, 9);
   out += rightAlign("MOTA", 8) + rightAlign("IDSW", 7) + "\n";
 
   const double nan = std::nan("");
@@ -75,9 +75,11 @@ std::string formatComparison(const std::vector<std::pair<std::string, EvalResult
       const ThresholdResult* t = findThreshold(result, tau);
       out += num(t ? t->precision : nan, 7) + num(t ? t->recall : nan, 7) + num(t ? t->f1 : nan, 8);
     }
-    const ThresholdResult* first = taus.empty() ? nullptr : findThreshold(result, taus.front());
-    out += num(first ? first->position_error : nan, 12) + num(result.mota, 8) +
-           integer(result.id_switches, 7) + "\n";
+    for (double tau : taus) {
+      const ThresholdResult* t = findThreshold(result, tau);
+      out += num(t ? t->position_error : nan, 9);
+    }
+    out += num(result.mota, 8) + integer(result.id_switches, 7) + "\n";
   }
   return out;
 }

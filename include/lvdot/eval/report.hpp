@@ -13,8 +13,8 @@ namespace lvdot {
 std::string formatTable(const EvalResult& result);
 
 // One row per method or mode: P, R, F1 at each main threshold of the first result (looked
-// up by IoU in every row; "-" when absent), the position error at the first threshold,
-// MOTA and ID switches.
+// up by IoU in every row; "-" when absent), the position error (m, mean centre distance
+// of the true positives) at each, MOTA and ID switches.
 std::string formatComparison(const std::vector<std::pair<std::string, EvalResult>>& rows);
 
 }  // namespace lvdot
