@@ -156,7 +156,10 @@ DepthResult renderDepth(const Scene& scene, int num_actors, const Pose& world_to
       const double zn = zk + o.noise_coeff * zk * zk * s.normal;
       const bool valid = !s.hole && std::isfinite(z[k]) && z[k] <= o.max_range &&
                          zn >= o.min_range && zn <= o.max_range;
-      row[u] = valid ? static_cast<float>(zn) : 0.0f;
+      // Millimetre steps, as in a D435i's 16UC1 image, decoded as decodeDepth does: a bag
+      // written from the simulation then holds exactly the frames the demo sees.
+      row[u] =
+          valid ? static_cast<float>(std::round(zn * 1000.0)) * static_cast<float>(0.001) : 0.0f;
       if (valid && ids[k] >= 0 && ids[k] < num_actors) ++result.pixels_per_actor[ids[k]];
     }
   }
