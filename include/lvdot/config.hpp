@@ -5,6 +5,7 @@
 #include <array>
 #include <string>
 
+#include "lvdot/color/yolo_config.hpp"
 #include "lvdot/core/rig.hpp"
 #include "lvdot/depth/depth_dbscan_detector.hpp"
 #include "lvdot/depth/ensemble.hpp"
@@ -40,6 +41,7 @@ struct RigConfig {
 
   RigConfig();  // a Mid-360 10 cm above the body origin, a D435i 10 cm ahead looking forward
   SensorRig toRig() const;
+  static RigConfig fromRig(const SensorRig& rig);  // e.g. a rig read from a bag
 };
 
 struct PipelineConfig {
@@ -64,6 +66,7 @@ struct Config {
   DepthDetectorConfig depth;
   UDepthConfig udepth;
   EnsembleConfig ensemble;
+  YoloConfig color;
   FusionConfig fusion;
   TrackerConfig tracker;
   AssociationConfig association;

@@ -40,4 +40,16 @@ SensorRig RigConfig::toRig() const {
   return rig;
 }
 
+RigConfig RigConfig::fromRig(const SensorRig& rig) {
+  RigConfig c;
+  c.body_to_lidar = rig.body_to_lidar.matrix();
+  c.body_to_camera_depth = rig.body_to_depth.matrix();
+  c.depth_intrinsics = {rig.depth.fx, rig.depth.fy, rig.depth.cx, rig.depth.cy};
+  c.depth_size = {rig.depth.width, rig.depth.height};
+  c.body_to_camera_color = rig.body_to_color.matrix();
+  c.color_intrinsics = {rig.color.fx, rig.color.fy, rig.color.cx, rig.color.cy};
+  c.color_size = {rig.color.width, rig.color.height};
+  return c;
+}
+
 }  // namespace lvdot

@@ -180,6 +180,21 @@ void visitEnsemble(EnsembleConfig& c, V& v) {
 }
 
 template <class V>
+void visitColor(YoloConfig& c, V& v) {
+  v.field("model_dir", c.model_dir,
+          "folder of the darknet files; \"\" = $LVDOT_MODEL_DIR, then the standard places");
+  v.field("cfg", c.cfg, "darknet network file, in model_dir");
+  v.field("weights", c.weights, "darknet weights file, in model_dir");
+  v.field("names", c.names, "class names, one per line, in model_dir");
+  v.field("input_size", c.input_size, "square network input, a multiple of 32", Range{32, 4096});
+  v.field("confidence", c.confidence, "minimum objectness x class probability", kUnit);
+  v.field("nms", c.nms, "IoU above which a lower-scored box is dropped", kUnit);
+  v.field("classes", c.classes, "the dynamic classes kept (names of the names file)");
+  v.field("threads", c.threads, "OpenCV threads (process-wide); 0 leaves OpenCV's setting",
+          Range{0, 256});
+}
+
+template <class V>
 void visitFusion(FusionConfig& c, V& v) {
   v.field("iou_threshold", c.iou_threshold, "3D IoU a visual and a LiDAR box must exceed", kUnit);
   v.field("keep_unconfirmed_visual", c.keep_unconfirmed_visual,
@@ -287,6 +302,7 @@ void visitConfig(Config& c, V& v) {
   v.section("depth", [&] { visitDepth(c.depth, v); });
   v.section("udepth", [&] { visitUDepth(c.udepth, v); });
   v.section("ensemble", [&] { visitEnsemble(c.ensemble, v); });
+  v.section("color", [&] { visitColor(c.color, v); });
   v.section("fusion", [&] { visitFusion(c.fusion, v); });
   v.section("tracker", [&] { visitTracker(c.tracker, v); });
   v.section("association", [&] { visitAssociation(c.association, v); });

@@ -147,7 +147,7 @@ Detection parseBox(const json& j) {
 DetectionFrame parseDetectionFrame(const json& j) {
   DetectionFrame f;
   f.stamp = jf::number(j, "stamp");
-  jf::stringOr(j, "frame_id", "map");  // type-checked only
+  f.frame_id = jf::stringOr(j, "frame_id", "map");
   const json& boxes = jf::array(j, "boxes");
   for (std::size_t i = 0; i < boxes.size(); ++i) {
     try {

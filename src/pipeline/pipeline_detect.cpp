@@ -1,5 +1,7 @@
 // The pipeline's per-sensor stages: each message, once its pose is known, goes through its
 // detector; the results wait for their fusion tick (pipeline.cpp).
+#include <algorithm>
+
 #include "lvdot/pipeline/pipeline.hpp"
 
 namespace lvdot {
@@ -92,7 +94,11 @@ void Pipeline::addBoxes(const Detections2D& boxes) {
   }
   last_color_stamp_ = boxes.stamp;
   ++counters_.boxes_processed;
-  CameraView view{rig_.color, (*body * rig_.body_to_color).inverse(), boxes.boxes};
+  CameraView view{rig_.color, (*body * rig_.body_to_color).inverse(), {}};
+  for (const Detection2D& b : boxes.boxes) {  // the dynamic classes only (a replay has all)
+    const auto& kept = config_.color.classes;
+    if (std::find(kept.begin(), kept.end(), b.label) != kept.end()) view.boxes.push_back(b);
+  }
   boxes_.push_back(BoxesFrame{boxes.stamp, std::move(view)});
   if (boxes_.size() > kMaxBoxesFrames) boxes_.pop_front();
 }

@@ -60,6 +60,7 @@ struct DetectionFrame {
   double stamp = 0.0;
   std::vector<Detection> detections;
   Eigen::Vector3d origin = Eigen::Vector3d::Zero();  // where the scene was seen from (world)
+  std::string frame_id = "map";  // the boxes' frame (the world frame once detected)
 };
 
 // A tracked obstacle as reported to users (FORMATS.md §4).

@@ -45,7 +45,7 @@ std::vector<ObstacleFrame> readTracks(const std::string& path, ReadReport* repor
 
 // Reads det3d.jsonl into boxes (Detection::box and ::visible; no points). Required per
 // line: "stamp", "boxes"; per box: "center", "size". "score" defaults to 1, "class" to
-// "person" (Detection::person is class == "person"). Boxes are taken as world frame.
+// "person" (Detection::person is class == "person"); "frame_id" defaults to "map".
 std::vector<DetectionFrame> readDetections3d(const std::string& path, ReadReport* report = nullptr);
 
 // One det3d.jsonl line for a detection frame (to hand boxes to another tool or a test).
