@@ -9,36 +9,17 @@
 #include <nlohmann/json.hpp>
 #include <string>
 
-namespace {
+#include "cli_fixtures.hpp"
 
-struct Result {
-  int code;
-  std::string output;
-};
-
-Result run(const std::string& args) {
-  const std::string cmd = std::string(LVDOT_CLI_PATH) + " " + args + " 2>&1";
-  std::unique_ptr<FILE, int (*)(FILE*)> pipe(popen(cmd.c_str(), "r"), pclose);
-  std::string out;
-  std::array<char, 4096> buf{};
-  while (pipe && fgets(buf.data(), buf.size(), pipe.get())) out += buf.data();
-  const int status = pclose(pipe.release());
-  return {WEXITSTATUS(status), out};
-}
-
-std::string tempDir(const std::string& name) {
-  const auto dir = std::filesystem::temp_directory_path() / ("lvdot_cli_" + name);
-  std::filesystem::remove_all(dir);
-  std::filesystem::create_directories(dir);
-  return dir.string();
-}
-
-}  // namespace
+using lvdot::test::Result;
+using lvdot::test::run;
+using lvdot::test::tempDir;
 
 TEST(Cli, ConfigDumpPrintsEveryStage) {
   const Result r = run("config --dump");
   EXPECT_EQ(r.code, 0);
-  for (const char* key : {"lidar:", "dbscan:", "whole_box:", "fusion:", "tracker:", "kalman:", "dynamic:"})
+  for (const char* key :
+       {"lidar:", "dbscan:", "whole_box:", "fusion:", "tracker:", "kalman:", "dynamic:"})
     EXPECT_NE(r.output.find(key), std::string::npos) << key;
 }
 
