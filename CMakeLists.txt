@@ -80,3 +80,11 @@ if(LVDOT_BUILD_TESTS AND LVDOT_CLANG_FORMAT)
        ${CMAKE_CURRENT_SOURCE_DIR}/bench/*.hpp)
   add_test(NAME clang_format COMMAND ${LVDOT_CLANG_FORMAT} --dry-run --Werror ${LVDOT_FORMAT_FILES})
 endif()
+
+# The ROS1 bag layer under ros/ (ROS1 from Debian is a required dependency).
+include(cmake/ros.cmake)
+# `lvdot run` and `lvdot sim` read and write bags.
+find_package(Threads REQUIRED)
+target_link_libraries(lvdot_cli PRIVATE lvdot_ros Threads::Threads)
+# The live ROS1 node, its messages and its integration test.
+include(cmake/ros_node.cmake)

@@ -16,5 +16,7 @@ Command addConfigCommand(CLI::App& app);
 Command addEvalCommand(CLI::App& app);
 Command addDemoCommand(CLI::App& app);
 Command addSweepCommand(CLI::App& app);
+Command addRunCommand(CLI::App& app);
+Command addSimCommand(CLI::App& app);
 
 }  // namespace lvdot::cli

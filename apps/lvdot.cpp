@@ -18,6 +18,10 @@ int main(int argc, char** argv) {
   add("demo", "simulate a scenario, track it, and score the tracks", lvdot::cli::addDemoCommand);
   add("sweep", "the demo over several scenarios and seeds: accuracy and timing tables",
       lvdot::cli::addSweepCommand);
+  add("run", "track a recorded ROS1 bag (or another detector's 3D boxes)",
+      lvdot::cli::addRunCommand);
+  add("sim", "write a simulated scenario as a ROS1 bag with its truth and 2D boxes",
+      lvdot::cli::addSimCommand);
   add("eval", "score tracks.jsonl against truth.json (FORMATS.md §6)", lvdot::cli::addEvalCommand);
   add("config", "print the effective configuration", lvdot::cli::addConfigCommand);
   try {

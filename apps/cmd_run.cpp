@@ -1,0 +1,178 @@
+// `lvdot run`: the pipeline on a recorded ROS1 bag (read directly, no ROS master), or the
+// tracker alone on another detector's boxes (--det3d).
+#include <chrono>
+#include <filesystem>
+#include <iostream>
+#include <memory>
+#include <nlohmann/json.hpp>
+
+#include "commands.hpp"
+#include "lvdot/color/yolo_detector.hpp"
+#include "lvdot/io/config_yaml.hpp"
+#include "lvdot/io/det2d_jsonl.hpp"
+#include "lvdot/io/run_report.hpp"
+#include "lvdot/io/tracks_jsonl.hpp"
+#include "lvdot/pipeline/pipeline.hpp"
+#include "lvdot_ros/bag_reader.hpp"
+#include "prefetch.hpp"
+#include "progress.hpp"
+#include "run_det3d.hpp"
+
+namespace lvdot::cli {
+
+namespace {
+
+ros1::BagReaderOptions readerOptions(const Config& config, Mode mode, bool replay_2d) {
+  ros1::BagReaderOptions o;
+  o.topics = config.topics;
+  o.rig = config.rig;
+  using ros1::Use;
+  o.lidar = mode == Mode::kCamera ? Use::kIgnore : Use::kRequire;
+  o.depth = mode == Mode::kLidar ? Use::kIgnore
+                                 : (mode == Mode::kCamera ? Use::kRequire : Use::kIfPresent);
+  o.color = mode == Mode::kLidar || replay_2d ? Use::kIgnore : Use::kIfPresent;
+  return o;
+}
+
+nlohmann::json topicsJson(const ros1::BagReader& reader) {
+  nlohmann::json out = nlohmann::json::array();
+  for (const ros1::TopicInfo& t : reader.topics()) {
+    nlohmann::json j{{"topic", t.topic}, {"type", t.type}, {"messages", t.messages}};
+    const auto it = reader.counts().find(t.topic);
+    if (it != reader.counts().end()) {
+      j["read"] = it->second.read;
+      j["skipped_late"] = it->second.late;
+      j["skipped_invalid"] = it->second.invalid;
+      if (!it->second.first_error.empty()) j["first_error"] = it->second.first_error;
+    }
+    out.push_back(j);
+  }
+  return out;
+}
+
+// The color stage for a bag with color images: YOLO, or off with one warning.
+std::unique_ptr<Detector2D> colorDetector(const Config& config, const ros1::BagReader& reader,
+                                          bool replay_2d, Mode mode) {
+  if (replay_2d || mode == Mode::kLidar || !reader.hasColor()) return nullptr;
+  std::string warning;
+  auto detector = makeYoloDetector(config.color, &warning);
+  if (!detector) std::cerr << "lvdot run: warning: " << warning << "\n";
+  return detector;
+}
+
+struct BagRun {
+  long frames = 0;
+  double first_stamp = 0.0, last_stamp = 0.0;
+  std::string error;
+};
+
+int runBag(const RunOptions& o) {
+  Config config = o.config.empty() ? Config{} : loadConfig(o.config);
+  const Mode mode = parseMode(o.mode);
+  const bool replay_2d = !o.det2d.empty();
+  ros1::BagReader reader(o.bag, readerOptions(config, mode, replay_2d));
+  config.rig = RigConfig::fromRig(reader.rig());
+  for (const std::string& w : reader.warnings()) std::cerr << "lvdot run: warning: " << w << "\n";
+  if (!reader.damage().empty())
+    std::cerr << "lvdot run: warning: " << o.bag << ": " << reader.damage() << "\n";
+
+  Det2dReadResult det2d;
+  if (replay_2d) {
+    det2d = readDet2d(o.det2d, reader.rig().color.width, reader.rig().color.height);
+    for (const std::string& w : det2d.warnings) std::cerr << "lvdot run: warning: " << w << "\n";
+  }
+  std::filesystem::create_directories(o.out);
+  TracksWriter tracks(o.out + "/tracks.jsonl");
+  Pipeline pipeline(config, mode, colorDetector(config, reader, replay_2d, mode));
+  BagRun run;
+  const auto take = [&](const std::vector<ObstacleFrame>& frames) {
+    for (const ObstacleFrame& f : frames) tracks.write(f);
+    run.frames += static_cast<long>(frames.size());
+  };
+  const auto wall_start = std::chrono::steady_clock::now();
+  Progress progress;
+  std::size_t next_2d = 0;
+  bool first = true;
+  try {
+    // The bag is read and decoded on a second thread; progress travels with each message.
+    using Item = std::pair<SensorMessage, double>;
+    Prefetch<Item> messages(
+        [&reader]() -> std::optional<Item> {
+          auto m = reader.next();
+          if (!m) return std::nullopt;
+          return Item{std::move(*m), reader.progress()};
+        },
+        32);
+    while (auto item = messages.next()) {
+      const SensorMessage* msg = &item->first;
+      const double stamp = stampOf(*msg);
+      // Replayed 2D boxes join the bag's stream in stamp order.
+      while (next_2d < det2d.frames.size() && det2d.frames[next_2d].stamp <= stamp)
+        take(pipeline.process(det2d.frames[next_2d++]));
+      take(pipeline.process(*msg));
+      if (first) run.first_stamp = stamp;
+      first = false;
+      run.last_stamp = std::max(run.last_stamp, stamp);
+      progress.update(item->second, run.frames);
+    }
+  } catch (const ros1::BagError& e) {
+    run.error = e.what();
+  }
+  while (next_2d < det2d.frames.size()) take(pipeline.process(det2d.frames[next_2d++]));
+  take(pipeline.flush());
+  progress.finish();
+  const double wall =
+      std::chrono::duration<double>(std::chrono::steady_clock::now() - wall_start).count();
+  const double span = run.last_stamp - run.first_stamp;
+
+  writeJsonFile(o.out + "/timing.json", toJson(pipeline.timings()));
+  nlohmann::json summary{
+      {"bag", o.bag},
+      {"mode", toString(mode)},
+      {"topics", topicsJson(reader)},
+      {"odometry_topic", reader.odometryTopic()},
+      {"pipeline", toJson(pipeline.counters())},
+      {"frames_out", run.frames},
+      {"bag_seconds", span},
+      {"wall_seconds", wall},
+      {"realtime_factor", wall > 0 ? span / wall : 0.0},
+      {"error", run.error.empty() ? nlohmann::json() : nlohmann::json(run.error)}};
+  if (replay_2d)
+    summary["det2d"] = {{"file", o.det2d}, {"lines", det2d.lines}, {"skipped", det2d.skipped}};
+  writeJsonFile(o.out + "/summary.json", summary);
+
+  const PipelineCounters& c = pipeline.counters();
+  std::cout << "lvdot run: " << o.bag << ", mode " << toString(mode) << ", " << span
+            << " s of bag in " << wall << " s (" << (wall > 0 ? span / wall : 0.0)
+            << "x real time)\n"
+            << "input: " << c.scans << " LiDAR scans (" << c.scans_processed << " processed), "
+            << c.depth_frames << " depth frames (" << c.depth_processed << " processed), "
+            << c.boxes_processed << " frames of 2D boxes, " << c.odometry << " odometry\n"
+            << "Per-stage timing (this machine, single thread)\n"
+            << formatTimingTable(pipeline.timings()) << "wrote " << run.frames << " frames to "
+            << o.out << "/{tracks.jsonl, timing.json, summary.json}\n";
+  if (!run.error.empty()) {
+    std::cerr << "lvdot run: error: " << run.error << " (tracks up to it were written)\n";
+    return kExitFailure;
+  }
+  return 0;
+}
+
+}  // namespace
+
+Command addRunCommand(CLI::App& app) {
+  auto o = std::make_shared<RunOptions>();
+  app.add_option("--bag", o->bag, "ROS1 bag to read (topics from the configuration)");
+  app.add_option("--config", o->config, "YAML configuration read over the defaults");
+  app.add_option("--mode", o->mode, "lidar, camera or fused")->capture_default_str();
+  app.add_option("--det2d", o->det2d, "2D boxes of an outside detector (det2d.jsonl)");
+  app.add_option("--det3d", o->det3d, "3D boxes of an outside detector: track them alone");
+  app.add_option("--out", o->out, "output folder")->capture_default_str();
+  return [o] {
+    if (!o->det3d.empty()) return runDet3d(*o);
+    if (o->bag.empty()) throw std::invalid_argument("run: give --bag FILE or --det3d FILE");
+    return runBag(*o);
+  };
+}
+
+}  // namespace lvdot::cli

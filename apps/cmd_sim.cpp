@@ -1,0 +1,65 @@
+// `lvdot sim`: a simulated scenario written as a ROS1 bag (the sensors on the default
+// topics, camera_info, odometry, tf_static), with its truth and its 2D person boxes.
+#include <filesystem>
+#include <fstream>
+#include <iostream>
+#include <memory>
+
+#include "commands.hpp"
+#include "lvdot/io/config_yaml.hpp"
+#include "lvdot/io/det2d_jsonl.hpp"
+#include "lvdot/io/truth_json.hpp"
+#include "lvdot/sim/simulator.hpp"
+#include "lvdot_ros/bag_writer.hpp"
+
+namespace lvdot::cli {
+
+namespace {
+
+struct SimCommandOptions {
+  std::string scenario = "office";
+  std::uint64_t seed = 1;
+  double duration = 20.0;
+  std::string out = "lvdot-sim";
+  std::string config;
+};
+
+int runSim(const SimCommandOptions& o) {
+  const Config config = o.config.empty() ? Config{} : loadConfig(o.config);
+  sim::SimOptions options;  // as `lvdot demo` in the camera and fused modes
+  options.duration = o.duration;
+  sim::Simulator simulator(o.scenario, o.seed, config.rig.toRig(), options);
+  std::filesystem::create_directories(o.out);
+  const std::string det2d_path = o.out + "/det2d.jsonl";
+  std::ofstream det2d(det2d_path);
+  if (!det2d) throw std::runtime_error(det2d_path + ": cannot open for writing");
+  const auto summary =
+      ros1::writeSimulationBag(o.out + "/scene.bag", simulator, config.topics, {},
+                               [&](const Detections2D& d) { det2d << toDet2dLine(d) << "\n"; });
+  det2d.close();
+  if (!det2d) throw std::runtime_error(det2d_path + ": write failed");
+  writeTruth(o.out + "/truth.json", simulator.truth(), simulator.meta());
+  std::cout << "lvdot sim: scenario " << o.scenario << ", seed " << o.seed << ", " << o.duration
+            << " s: " << summary.scans << " LiDAR scans, " << summary.depth_frames
+            << " depth frames, " << summary.odometry << " odometry, " << summary.detections
+            << " frames of 2D boxes\nwrote " << o.out << "/{scene.bag, truth.json, det2d.jsonl}\n";
+  return 0;
+}
+
+}  // namespace
+
+Command addSimCommand(CLI::App& app) {
+  auto o = std::make_shared<SimCommandOptions>();
+  app.add_option("--scenario", o->scenario, "office, corridor, crowd or moving_robot")
+      ->capture_default_str();
+  app.add_option("--seed", o->seed, "seed of the simulated world and sensors")
+      ->capture_default_str();
+  app.add_option("--duration", o->duration, "seconds to simulate")
+      ->capture_default_str()
+      ->check(CLI::Range(0.5, 3600.0));
+  app.add_option("--out", o->out, "output folder")->capture_default_str();
+  app.add_option("--config", o->config, "YAML configuration (topics, rig) read over the defaults");
+  return [o] { return runSim(*o); };
+}
+
+}  // namespace lvdot::cli

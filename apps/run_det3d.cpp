@@ -1,0 +1,101 @@
+#include "run_det3d.hpp"
+
+#include <filesystem>
+#include <iostream>
+#include <optional>
+
+#include "commands.hpp"
+#include "lvdot/core/box_transform.hpp"
+#include "lvdot/io/config_yaml.hpp"
+#include "lvdot/io/run_report.hpp"
+#include "lvdot/io/tracks_jsonl.hpp"
+#include "lvdot/tracking/tracker.hpp"
+#include "lvdot_ros/bag_reader.hpp"
+
+namespace lvdot::cli {
+
+namespace {
+
+// Body poses from a bag's odometry, read as far as each query needs.
+class BagPoses {
+ public:
+  BagPoses(const std::string& path, const Config& config) : reader_(path, options(config)) {}
+  std::optional<Pose> at(double stamp, double max_gap) {
+    while (!done_ && (poses_.empty() || poses_.newest() < stamp + max_gap)) {
+      auto msg = reader_.next();
+      if (!msg) {
+        done_ = true;
+        break;
+      }
+      if (const auto* odom = std::get_if<OdometryMsg>(&*msg)) poses_.add(odom->stamp, odom->pose);
+    }
+    return poses_.at(stamp, max_gap);
+  }
+
+ private:
+  static ros1::BagReaderOptions options(const Config& config) {
+    ros1::BagReaderOptions o;
+    o.topics = config.topics;
+    o.rig = config.rig;
+    o.lidar = o.depth = o.color = ros1::Use::kIgnore;
+    return o;
+  }
+  ros1::BagReader reader_;
+  PoseBuffer poses_{5.0};
+  bool done_ = false;
+};
+
+}  // namespace
+
+int runDet3d(const RunOptions& o) {
+  const Config config = o.config.empty() ? Config{} : loadConfig(o.config);
+  ReadReport report;
+  std::vector<DetectionFrame> frames = readDetections3d(o.det3d, &report);
+  for (const std::string& m : report.messages) std::cerr << "lvdot run: warning: " << m << "\n";
+  std::optional<BagPoses> poses;
+  if (!o.bag.empty()) poses.emplace(o.bag, config);
+  std::filesystem::create_directories(o.out);
+  TracksWriter tracks(o.out + "/tracks.jsonl");
+  Tracker tracker(config.tracker, config.association, config.kalman, config.dynamic);
+  StageTimings timings;
+  long no_pose = 0, moved = 0, out = 0;
+  for (DetectionFrame& frame : frames) {
+    const std::optional<Pose> body =
+        poses ? poses->at(frame.stamp, config.pipeline.max_pose_gap) : std::nullopt;
+    if (frame.frame_id != config.pipeline.world_frame) {
+      if (!poses)
+        throw std::invalid_argument(o.det3d + ": boxes in frame '" + frame.frame_id +
+                                    "', not the world frame '" + config.pipeline.world_frame +
+                                    "': give --bag with the odometry to move them");
+      if (!body) {
+        ++no_pose;
+        continue;
+      }
+      for (Detection& d : frame.detections) d.box = d.visible = transformBox(d.box, *body);
+      ++moved;
+    }
+    if (body) frame.origin = body->translation();
+    ObstacleFrame obstacles;
+    {
+      ScopedTimer t(timings, "tracking");
+      obstacles = tracker.update(frame, nullptr);
+    }
+    obstacles.stamp = frame.stamp;
+    obstacles.frame_id = config.pipeline.world_frame;
+    tracks.write(obstacles);
+    ++out;
+  }
+  writeJsonFile(o.out + "/timing.json", toJson(timings));
+  writeJsonFile(o.out + "/summary.json", {{"det3d", o.det3d},
+                                          {"lines", report.lines},
+                                          {"skipped", report.skipped},
+                                          {"frames_moved_to_world", moved},
+                                          {"frames_skipped_no_pose", no_pose},
+                                          {"frames_out", out}});
+  std::cout << "lvdot run: " << o.det3d << ": " << frames.size() << " frames (" << report.skipped
+            << " bad lines skipped, " << no_pose << " without pose), " << out
+            << " tracked frames written to " << o.out << "/tracks.jsonl\n";
+  return 0;
+}
+
+}  // namespace lvdot::cli

@@ -1,0 +1,18 @@
+#pragma once
+// Options of `lvdot run`, and its tracker-only path (--det3d).
+#include <string>
+
+namespace lvdot::cli {
+
+struct RunOptions {
+  std::string bag, config, det2d, det3d;
+  std::string mode = "fused";
+  std::string out = "lvdot-run";
+};
+
+// Tracks the boxes of det3d.jsonl (FORMATS.md §3). Boxes in the world frame are used as
+// they are; boxes in another frame (the robot's) are moved into the world with the body
+// pose at their stamp, read from --bag (odometry only): without a bag that is an error.
+int runDet3d(const RunOptions& options);
+
+}  // namespace lvdot::cli

@@ -1,0 +1,95 @@
+#pragma once
+// Reads a ROS1 bag (FORMATS.md §1) as lvdot sensor messages in header-stamp order, with
+// the rig (intrinsics from camera_info, extrinsics from /tf_static, the configuration
+// for what the bag lacks) known before the first message. No ROS master is needed.
+#include <map>
+#include <memory>
+#include <optional>
+#include <string>
+#include <vector>
+
+#include "lvdot/config.hpp"
+#include "lvdot/core/messages.hpp"
+#include "lvdot/core/rig.hpp"
+#include "lvdot/depth/depth_image.hpp"
+#include "lvdot_ros/frames.hpp"
+#include "lvdot_ros/msgs.hpp"
+
+namespace lvdot::ros1 {
+
+// What to do with a sensor topic: skip it, use it when the bag has it, or fail without it.
+enum class Use { kIgnore, kIfPresent, kRequire };
+
+struct BagReaderOptions {
+  TopicsConfig topics;
+  std::string tf_static = "/tf_static";
+  RigConfig rig;                          // for whatever the bag's camera_info/tf_static lack
+  FrameIds frames = FrameIds::fromBag();  // an empty name is taken from the bag (see frames())
+  Use lidar = Use::kIfPresent, depth = Use::kIfPresent, color = Use::kIfPresent;
+  double reorder_window = 0.5;  // s of bag time a message waits for earlier-stamped ones
+  double depth_scale = kDefaultDepthScale;  // metres per unit of a 16UC1 depth image
+};
+
+struct TopicInfo {
+  std::string topic, type;
+  std::size_t messages = 0;
+};
+
+// Per topic: messages delivered, and skipped because their stamp came more than the
+// reorder window late, or because they could not be converted (first reason kept).
+struct TopicCounts {
+  long read = 0, late = 0, invalid = 0;
+  std::string first_error;
+};
+
+// Which parts of rig() the bag provided (the others come from BagReaderOptions::rig).
+struct RigSources {
+  bool lidar_extrinsics = false, depth_extrinsics = false, color_extrinsics = false;
+  bool depth_intrinsics = false, color_intrinsics = false;
+};
+
+class BagReader {
+ public:
+  // Opens the bag and reads its camera_info and /tf_static up front. Throws BagError,
+  // naming the file, when it cannot be read, lacks a kRequire sensor topic or any
+  // odometry (odom topic as nav_msgs/Odometry, else pose topic as
+  // geometry_msgs/PoseStamped) — both with the bag's topics and types listed — or has a
+  // used topic of the wrong type. Topics and counts come from the bag's index (rosbag); a
+  // bag without one (recording cut short) or with a damaged one is scanned for them. The
+  // messages are always read by a scan of the records that checks every length, in file
+  // order, memory bounded by one chunk and the reorder window.
+  explicit BagReader(const std::string& path, BagReaderOptions options = {});
+  ~BagReader();
+  BagReader(BagReader&&) noexcept;
+  BagReader& operator=(BagReader&&) noexcept;
+
+  // The next odometry, LiDAR, depth or color message in header-stamp order; none at the
+  // end. At damage (a truncated or corrupt bag), the messages before it come out first,
+  // then one BagError naming the file; later calls give none.
+  std::optional<SensorMessage> next();
+
+  const std::string& path() const;
+  const std::vector<TopicInfo>& topics() const;
+  const SensorRig& rig() const;
+  const RigSources& rigSources() const;
+  const FrameIds& frames() const;  // as resolved: option, else from the bag's messages
+  bool hasLidar() const;           // streamed (present and not ignored)
+  bool hasDepth() const;
+  bool hasColor() const;
+  const std::string& odometryTopic() const;  // the odom or the pose topic
+  const std::map<std::string, TopicCounts>& counts() const;
+  // Oddities that did not stop reading (an unusable camera_info or transform, …).
+  const std::vector<std::string>& warnings() const;
+  bool indexed() const;        // false: read by scanning records (no usable index)
+  std::string damage() const;  // what the scan found wrong up front ("" if intact)
+  double progress() const;     // fraction of the bag's time span delivered, 0…1
+
+ private:
+  struct Impl;
+  std::unique_ptr<Impl> impl_;
+};
+
+// One line per topic: name, type, message count (for error messages and `lvdot info`).
+std::string describeTopics(const std::vector<TopicInfo>& topics);
+
+}  // namespace lvdot::ros1

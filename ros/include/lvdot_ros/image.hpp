@@ -1,0 +1,28 @@
+#pragma once
+// sensor_msgs/Image ↔ lvdot::DepthFrame and lvdot::ColorImage.
+#include <string>
+
+#include "lvdot/core/types.hpp"
+#include "lvdot/depth/depth_image.hpp"
+#include "lvdot_ros/msgs.hpp"
+
+namespace lvdot::ros1 {
+
+// 16UC1 (units of `depth_scale` metres) or 32FC1 (metres) through decodeDepth; its
+// DepthFormatError comes back as a ConversionError naming `topic`.
+DepthFrame toDepthFrame(const msg::Image& image, const std::string& topic,
+                        double depth_scale = kDefaultDepthScale);
+
+// rgb8 or bgr8, rows `step` bytes apart, to a CV_8UC3 BGR image. Throws ConversionError
+// naming `topic` and the encoding for any other encoding, and for a bad size, step or
+// data length.
+ColorImage toColorImage(const msg::Image& image, const std::string& topic);
+
+// 16UC1 millimetres, rounded; no return (0, NaN, negative) and depths beyond 65.535 m
+// become 0. Throws ConversionError unless the frame is CV_32FC1.
+msg::Image toDepthImage(const DepthFrame& frame, const std::string& frame_id);
+
+// bgr8, unpadded. Throws ConversionError unless the image is CV_8UC3.
+msg::Image toColorMessage(const ColorImage& image, const std::string& frame_id);
+
+}  // namespace lvdot::ros1

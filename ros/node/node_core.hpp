@@ -1,0 +1,77 @@
+#pragma once
+// What the node does between the topics and the publishers, without roscpp: learns the rig
+// from the first camera_info, sensor frame names and /tf_static, puts the messages into
+// header-stamp order, merges replayed 2D boxes (det2d.jsonl) in stamp order and feeds one
+// Pipeline. Time is the messages' stamps only (no wall clock, no timers), so the same
+// messages in the same order give the same output as `lvdot run` on their bag.
+#include <memory>
+#include <string>
+#include <vector>
+
+#include "lvdot/config.hpp"
+#include "lvdot/core/messages.hpp"
+#include "lvdot/pipeline/pipeline.hpp"
+#include "lvdot_ros/msgs.hpp"
+#include "lvdot_ros/reorder_buffer.hpp"
+#include "lvdot_ros/tf_static.hpp"
+
+namespace lvdot::ros1 {
+
+struct NodeOptions {
+  Config config;
+  Mode mode = Mode::kFused;
+  std::string det2d;            // det2d.jsonl to replay ("" none: color images go to YOLO)
+  double reorder_window = 0.5;  // s of stamps a message waits for earlier-stamped ones
+};
+
+enum class Sensor { kLidar, kDepth, kColor };
+
+class NodeCore {
+ public:
+  explicit NodeCore(NodeOptions options);
+
+  // Rig facts; the first of each counts. They are used when the pipeline starts (when the
+  // first message leaves the reorder buffer); later ones are ignored.
+  void setFrame(Sensor sensor, const std::string& frame);
+  void setCamera(Sensor sensor, const PinholeCamera& camera);
+  void setBodyFrame(const std::string& frame);
+  void addStatic(const msg::TFMessage& message);  // ConversionError as StaticTransforms::add
+  void addStatic(const std::string& parent, const std::string& child, const Pose& pose);
+
+  // One converted sensor message. Returns the obstacle frames it completed.
+  std::vector<ObstacleFrame> push(SensorMessage message);
+  // End of input: everything still held, then the pipeline's own flush.
+  std::vector<ObstacleFrame> flush();
+
+  bool started() const { return pipeline_ != nullptr; }
+  const Pipeline* pipeline() const { return pipeline_.get(); }
+  double pipelineMs() const { return pipeline_ms_; }  // total time spent in the pipeline
+  long late() const { return late_; }                 // dropped: stamp older than released
+  long det2dFrames() const { return static_cast<long>(det2d_.size()); }
+  // Notes on how the rig was resolved and on the det2d file, for the log.
+  const std::vector<std::string>& notes() const { return notes_; }
+  const SensorRig& rig() const { return rig_; }
+
+ private:
+  void start();
+  void feed(const SensorMessage& message, std::vector<ObstacleFrame>& out);
+  void process(const SensorMessage& message, std::vector<ObstacleFrame>& out);
+  void resolveExtrinsics(const std::string& frame, Pose& pose, const char* what);
+
+  NodeOptions options_;
+  std::string frames_[3], body_frame_;
+  std::optional<PinholeCamera> cameras_[3];
+  StaticTransforms tf_;
+  ReorderBuffer buffer_;
+  double clock_ = -1e300;  // the newest stamp seen: the buffer's time
+  SensorRig rig_;
+  std::unique_ptr<Pipeline> pipeline_;
+  std::vector<Detections2D> det2d_;
+  std::size_t next_2d_ = 0;
+  bool color_seen_ = false;
+  double pipeline_ms_ = 0.0;
+  long late_ = 0;
+  std::vector<std::string> notes_;
+};
+
+}  // namespace lvdot::ros1

@@ -1,0 +1,44 @@
+#pragma once
+// The node's message types, usable from C++20: lvdot_msgs (generated into the build tree by
+// cmake/ros_node.cmake) and visualization_msgs, instantiated with lvdot::ros1::Allocator as
+// in lvdot_ros/msgs.hpp. Never use the generated typedefs (lvdot_msgs::ObstacleArray …).
+#include <lvdot_msgs/GetDynamicObstacles.h>
+#include <lvdot_msgs/Obstacle.h>
+#include <lvdot_msgs/ObstacleArray.h>
+#include <visualization_msgs/MarkerArray.h>
+
+#include "lvdot_ros/msgs.hpp"
+
+namespace lvdot::ros1::msg {
+using Obstacle = lvdot_msgs::Obstacle_<A>;
+using ObstacleArray = lvdot_msgs::ObstacleArray_<A>;
+using GetDynamicObstaclesRequest = lvdot_msgs::GetDynamicObstaclesRequest_<A>;
+using GetDynamicObstaclesResponse = lvdot_msgs::GetDynamicObstaclesResponse_<A>;
+using Marker = visualization_msgs::Marker_<A>;
+using MarkerArray = visualization_msgs::MarkerArray_<A>;
+}  // namespace lvdot::ros1::msg
+
+// gencpp gives the service traits to the std::allocator request and response only; roscpp
+// needs them for the types above to advertise the service.
+namespace ros::service_traits {
+template <>
+struct MD5Sum<lvdot::ros1::msg::GetDynamicObstaclesRequest> {
+  static const char* value() { return MD5Sum<lvdot_msgs::GetDynamicObstacles>::value(); }
+  static const char* value(const lvdot::ros1::msg::GetDynamicObstaclesRequest&) { return value(); }
+};
+template <>
+struct DataType<lvdot::ros1::msg::GetDynamicObstaclesRequest> {
+  static const char* value() { return DataType<lvdot_msgs::GetDynamicObstacles>::value(); }
+  static const char* value(const lvdot::ros1::msg::GetDynamicObstaclesRequest&) { return value(); }
+};
+template <>
+struct MD5Sum<lvdot::ros1::msg::GetDynamicObstaclesResponse> {
+  static const char* value() { return MD5Sum<lvdot_msgs::GetDynamicObstacles>::value(); }
+  static const char* value(const lvdot::ros1::msg::GetDynamicObstaclesResponse&) { return value(); }
+};
+template <>
+struct DataType<lvdot::ros1::msg::GetDynamicObstaclesResponse> {
+  static const char* value() { return DataType<lvdot_msgs::GetDynamicObstacles>::value(); }
+  static const char* value(const lvdot::ros1::msg::GetDynamicObstaclesResponse&) { return value(); }
+};
+}  // namespace ros::service_traits

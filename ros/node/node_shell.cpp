@@ -1,0 +1,184 @@
+#include "node_shell.hpp"
+
+#include <chrono>
+
+#include "lvdot/io/run_report.hpp"
+#include "lvdot_ros/camera_info.hpp"
+#include "lvdot_ros/image.hpp"
+#include "lvdot_ros/odometry.hpp"
+#include "lvdot_ros/pointcloud.hpp"
+#include "obstacle_msg.hpp"
+#include "service_query.hpp"
+
+namespace lvdot::ros1 {
+
+namespace {
+
+// Deep enough that a 2-core machine busy with a LiDAR scan does not drop camera frames
+// (rosbag play publishes at the bag's rate whatever the node does).
+constexpr std::uint32_t kImageQueue = 50, kCloudQueue = 20, kOdomQueue = 1000, kInfoQueue = 50;
+
+}  // namespace
+
+LvdotNode::LvdotNode(ros::NodeHandle& nh, NodeOptions options)
+    : options_(options), core_(std::move(options)) {
+  const TopicsConfig& t = options_.config.topics;
+  const Mode mode = options_.mode;
+  const ros::TransportHints hints = ros::TransportHints().tcpNoDelay();
+  if (mode != Mode::kCamera)
+    subs_.push_back(nh.subscribe(t.lidar, kCloudQueue, &LvdotNode::onCloud, this, hints));
+  if (mode != Mode::kLidar) {
+    subs_.push_back(nh.subscribe(t.depth, kImageQueue, &LvdotNode::onDepth, this, hints));
+    subs_.push_back(nh.subscribe(t.depth_info, kInfoQueue, &LvdotNode::onDepthInfo, this, hints));
+    subs_.push_back(nh.subscribe(t.color_info, kInfoQueue, &LvdotNode::onColorInfo, this, hints));
+    if (options_.det2d.empty())  // replayed boxes replace the color detector
+      subs_.push_back(nh.subscribe(t.color, kImageQueue, &LvdotNode::onColor, this, hints));
+  }
+  subs_.push_back(nh.subscribe(t.odom, kOdomQueue, &LvdotNode::onOdom, this, hints));
+  subs_.push_back(nh.subscribe(t.pose, kOdomQueue, &LvdotNode::onPose, this, hints));
+  subs_.push_back(nh.subscribe("/tf_static", 10, &LvdotNode::onStatic, this, hints));
+  obstacles_pub_ = nh.advertise<msg::ObstacleArray>("/lvdot/obstacles", 100);
+  markers_pub_ = nh.advertise<msg::MarkerArray>("/lvdot/markers", 10);
+  debug_pub_ = nh.advertise<msg::MarkerArray>("/lvdot/debug_markers", 10);
+  query_srv_ = nh.advertiseService("/lvdot/get_dynamic_obstacles", &LvdotNode::onQuery, this);
+  ROS_INFO("lvdot_node: mode %s, lidar %s, depth %s, odom %s%s%s", toString(mode).c_str(),
+           t.lidar.c_str(), t.depth.c_str(), t.odom.c_str(),
+           options_.det2d.empty() ? "" : ", 2D boxes from ", options_.det2d.c_str());
+}
+
+template <typename Convert>
+void LvdotNode::handle(const char* topic, Convert&& convert) {
+  const auto t0 = std::chrono::steady_clock::now();
+  const double pipeline_before = core_.pipelineMs();
+  ++messages_;
+  try {
+    publish(core_.push(convert()));
+  } catch (const std::exception& e) {  // a bad message is skipped, not fatal
+    ++invalid_;
+    ROS_WARN_THROTTLE(5.0, "lvdot_node: skipped a message on %s: %s", topic, e.what());
+  }
+  const double ms =
+      std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - t0).count();
+  const double added = ms - (core_.pipelineMs() - pipeline_before);
+  latency_.add("callback", ms);
+  latency_.add("added", added);
+  latency_.add(std::string("added ") + topic, added);
+}
+
+void LvdotNode::onCloud(const boost::shared_ptr<const msg::PointCloud2>& m) {
+  core_.setFrame(Sensor::kLidar, toStd(m->header.frame_id));
+  handle("lidar", [&] { return SensorMessage(toLidarScan(*m, options_.config.topics.lidar)); });
+}
+
+void LvdotNode::onDepth(const boost::shared_ptr<const msg::Image>& m) {
+  core_.setFrame(Sensor::kDepth, toStd(m->header.frame_id));
+  handle("depth", [&] { return SensorMessage(toDepthFrame(*m, options_.config.topics.depth)); });
+}
+
+void LvdotNode::onColor(const boost::shared_ptr<const msg::Image>& m) {
+  core_.setFrame(Sensor::kColor, toStd(m->header.frame_id));
+  handle("color", [&] { return SensorMessage(toColorImage(*m, options_.config.topics.color)); });
+}
+
+void LvdotNode::onDepthInfo(const boost::shared_ptr<const msg::CameraInfo>& m) {
+  if (core_.started()) return;  // the rig is fixed once the pipeline runs
+  try {
+    core_.setFrame(Sensor::kDepth, toStd(m->header.frame_id));
+    core_.setCamera(Sensor::kDepth, toCamera(*m, options_.config.topics.depth_info));
+  } catch (const ConversionError& e) {
+    ROS_WARN_ONCE("lvdot_node: %s; using the configured intrinsics", e.what());
+  }
+}
+
+void LvdotNode::onColorInfo(const boost::shared_ptr<const msg::CameraInfo>& m) {
+  if (core_.started()) return;
+  try {
+    core_.setFrame(Sensor::kColor, toStd(m->header.frame_id));
+    core_.setCamera(Sensor::kColor, toCamera(*m, options_.config.topics.color_info));
+  } catch (const ConversionError& e) {
+    ROS_WARN_ONCE("lvdot_node: %s; using the configured intrinsics", e.what());
+  }
+}
+
+void LvdotNode::onOdom(const boost::shared_ptr<const msg::Odometry>& m) {
+  odom_seen_ = true;
+  core_.setBodyFrame(toStd(m->child_frame_id));
+  handle("odom", [&] { return SensorMessage(toOdometry(*m, options_.config.topics.odom)); });
+}
+
+// The pose topic is the alternative to odometry (as for a bag): unused once odometry came.
+void LvdotNode::onPose(const boost::shared_ptr<const msg::PoseStamped>& m) {
+  if (odom_seen_) return;
+  handle("pose", [&] { return SensorMessage(toOdometry(*m, options_.config.topics.pose)); });
+}
+
+void LvdotNode::onStatic(const boost::shared_ptr<const msg::TFMessage>& m) {
+  if (core_.started()) {
+    ROS_WARN_ONCE("lvdot_node: /tf_static after the first processed message is ignored");
+    return;
+  }
+  try {
+    core_.addStatic(*m);
+  } catch (const ConversionError& e) {
+    ROS_WARN("lvdot_node: %s", e.what());
+  }
+}
+
+bool LvdotNode::onQuery(msg::GetDynamicObstaclesRequest& req,
+                        msg::GetDynamicObstaclesResponse& res) {
+  const Eigen::Vector3d at(req.position.x, req.position.y, req.position.z);
+  for (const Obstacle& o : dynamicWithin(latest_, at, req.range))
+    res.obstacles.push_back(toObstacleMsg(o));
+  return true;
+}
+
+void LvdotNode::publish(const std::vector<ObstacleFrame>& frames) {
+  if (core_.started() && !notes_logged_) {
+    notes_logged_ = true;
+    for (const std::string& n : core_.notes()) ROS_INFO("lvdot_node: %s", n.c_str());
+    if (!options_.det2d.empty())
+      ROS_INFO("lvdot_node: %ld frames of 2D boxes from %s", core_.det2dFrames(),
+               options_.det2d.c_str());
+  }
+  for (const ObstacleFrame& f : frames) {
+    obstacles_pub_.publish(toObstacleArray(f));
+    if (markers_pub_.getNumSubscribers() > 0) markers_pub_.publish(markers_.update(f));
+    latest_ = f;
+    ++frames_out_;
+  }
+  const Pipeline* p = core_.pipeline();
+  if (p && p->last().stamp != last_debug_stamp_ && debug_pub_.getNumSubscribers() > 0) {
+    last_debug_stamp_ = p->last().stamp;
+    debug_pub_.publish(detectionMarkers(p->last().detections, p->last().stamp,
+                                        options_.config.pipeline.world_frame));
+  }
+}
+
+void LvdotNode::finish() {
+  try {
+    publish(core_.flush());
+  } catch (const std::exception& e) {
+    ROS_ERROR("lvdot_node: at the end of input: %s", e.what());
+  }
+}
+
+void LvdotNode::logSummary() const {
+  const TimingSummary added = latency_.summary("added");
+  const TimingSummary whole = latency_.summary("callback");
+  ROS_INFO("lvdot_node: %ld messages (%ld skipped as invalid, %ld as late), %ld frames out",
+           messages_, invalid_, core_.late(), frames_out_);
+  ROS_INFO(
+      "lvdot_node: added latency per message (callback minus pipeline): median %.3f ms, "
+      "mean %.3f ms, p95 %.3f ms; whole callback median %.3f ms, p95 %.3f ms",
+      added.median_ms, added.mean_ms, added.p95_ms, whole.median_ms, whole.p95_ms);
+  for (const char* topic : {"lidar", "depth", "color", "odom", "pose"}) {
+    const TimingSummary t = latency_.summary(std::string("added ") + topic);
+    if (t.count > 0)
+      ROS_INFO("lvdot_node: added latency on %s: %zu messages, median %.3f ms, p95 %.3f ms", topic,
+               t.count, t.median_ms, t.p95_ms);
+  }
+  if (const Pipeline* p = core_.pipeline())
+    ROS_INFO("lvdot_node: pipeline per-stage timing\n%s", formatTimingTable(p->timings()).c_str());
+}
+
+}  // namespace lvdot::ros1

@@ -1,0 +1,56 @@
+#pragma once
+// The node shell: roscpp subscribers and publishers around a NodeCore, single-threaded
+// (callbacks run one at a time from the global queue, so nothing is locked).
+#include <ros/ros.h>
+
+#include <string>
+
+#include "lvdot/core/timing.hpp"
+#include "markers.hpp"
+#include "node_core.hpp"
+#include "node_msgs.hpp"
+
+namespace lvdot::ros1 {
+
+class LvdotNode {
+ public:
+  // Subscribes to the configuration's topics (those the mode uses), advertises
+  // /lvdot/obstacles, /lvdot/markers, /lvdot/debug_markers and the service
+  // /lvdot/get_dynamic_obstacles.
+  LvdotNode(ros::NodeHandle& nh, NodeOptions options);
+
+  // End of input: processes what is still held and publishes it.
+  void finish();
+  // ROS_INFO: messages, frames, the node's added latency and the pipeline's stage timings.
+  void logSummary() const;
+
+ private:
+  void onCloud(const boost::shared_ptr<const msg::PointCloud2>& m);
+  void onDepth(const boost::shared_ptr<const msg::Image>& m);
+  void onColor(const boost::shared_ptr<const msg::Image>& m);
+  void onDepthInfo(const boost::shared_ptr<const msg::CameraInfo>& m);
+  void onColorInfo(const boost::shared_ptr<const msg::CameraInfo>& m);
+  void onOdom(const boost::shared_ptr<const msg::Odometry>& m);
+  void onPose(const boost::shared_ptr<const msg::PoseStamped>& m);
+  void onStatic(const boost::shared_ptr<const msg::TFMessage>& m);
+  bool onQuery(msg::GetDynamicObstaclesRequest& req, msg::GetDynamicObstaclesResponse& res);
+
+  // Converts (may throw ConversionError), pushes, publishes and times one message.
+  template <typename Convert>
+  void handle(const char* topic, Convert&& convert);
+  void publish(const std::vector<ObstacleFrame>& frames);
+
+  NodeOptions options_;
+  NodeCore core_;
+  ObstacleMarkers markers_;
+  std::vector<ros::Subscriber> subs_;
+  ros::Publisher obstacles_pub_, markers_pub_, debug_pub_;
+  ros::ServiceServer query_srv_;
+  ObstacleFrame latest_;
+  double last_debug_stamp_ = -1.0;
+  long messages_ = 0, invalid_ = 0, frames_out_ = 0;
+  bool notes_logged_ = false, odom_seen_ = false;
+  StageTimings latency_;  // "callback" (whole) and "added" (callback minus pipeline), ms
+};
+
+}  // namespace lvdot::ros1

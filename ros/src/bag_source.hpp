@@ -1,0 +1,84 @@
+#pragma once
+// Where BagReader gets serialized messages from. The bag's index (read with rosbag, then
+// released: it holds an entry per message) gives topics, counts and time span; without a
+// usable index one scan of the records does. The messages themselves are always read by
+// RecordScanner, which checks every length: rosbag trusts its index and can crash on a
+// corrupt one.
+#include <ros/serialization.h>
+#include <cstdint>
+#include <map>
+#include <memory>
+#include <optional>
+#include <set>
+#include <string>
+#include <vector>
+
+#include "lvdot_ros/bag_reader.hpp"
+
+namespace lvdot::ros1::detail {
+
+struct Connection {
+  std::string topic, type, md5;
+};
+
+struct RawMessage {
+  const Connection* connection = nullptr;  // owned by the source
+  double bag_time = 0.0;                   // receive time, seconds
+  std::vector<std::uint8_t> data;          // the serialized message
+};
+
+struct BagSummary {
+  std::vector<TopicInfo> topics;           // type and count of each topic's first connection
+  std::map<std::string, std::string> md5;  // by topic
+  double begin = 0.0, end = 0.0;           // bag time span
+};
+
+// The summary from the bag's index; throws BagError when rosbag cannot open the bag.
+BagSummary readIndex(const std::string& path);
+
+class RecordScanner;
+
+class BagSource {
+ public:
+  // Throws BagError naming the file when it is not a bag at all.
+  explicit BagSource(const std::string& path);
+  ~BagSource();
+
+  const BagSummary& summary() const { return summary_; }
+  bool indexed() const { return indexed_; }
+  // Damage found by the first scan of an unindexed bag; with an index, damage shows only
+  // when streaming reaches it.
+  const std::string& damage() const { return damage_; }
+
+  // Up to `max` messages of `topic` from the start of the file (small topics, up front).
+  std::vector<RawMessage> first(const std::string& topic, std::size_t max);
+  // Starts streaming the given topics from the start, in file order.
+  void stream(const std::vector<std::string>& topics);
+  // The next streamed message; none at the end; BagError naming the file at damage.
+  std::optional<RawMessage> next();
+
+ private:
+  void scanSummary();
+  RawMessage keep(const Connection& connection, double time, std::vector<std::uint8_t> data);
+  std::size_t count(const std::string& topic) const;
+
+  std::string path_;
+  BagSummary summary_;
+  bool indexed_ = false;
+  std::string damage_;
+  std::map<std::pair<std::string, std::string>, Connection> connections_;  // stable addresses
+  std::set<std::string> streamed_;
+  std::unique_ptr<RecordScanner> scanner_;
+};
+
+// ROS deserialization of a message of type M; throws on data too short for it.
+template <typename M>
+M decode(const RawMessage& raw) {
+  M message;
+  ros::serialization::IStream stream(const_cast<std::uint8_t*>(raw.data.data()),
+                                     static_cast<std::uint32_t>(raw.data.size()));
+  ros::serialization::deserialize(stream, message);
+  return message;
+}
+
+}  // namespace lvdot::ros1::detail

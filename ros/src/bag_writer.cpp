@@ -1,0 +1,115 @@
+#include "lvdot_ros/bag_writer.hpp"
+
+#include <ros/message_traits.h>
+#include <rosbag/bag.h>
+
+#include "lvdot_ros/camera_info.hpp"
+#include "lvdot_ros/image.hpp"
+#include "lvdot_ros/odometry.hpp"
+#include "lvdot_ros/pointcloud.hpp"
+#include "lvdot_ros/tf_static.hpp"
+
+namespace lvdot::ros1 {
+
+struct BagWriter::Bag {
+  rosbag::Bag bag;
+};
+
+namespace {
+
+// A latched connection, as a recorder stores /tf_static, so `rosbag play` latches it too.
+// (Built in one go: assigning a const char* to a map entry trips GCC 12's -Wrestrict
+// false positive, bug 105329.)
+template <typename M>
+boost::shared_ptr<ros::M_string> latched() {
+  return boost::make_shared<ros::M_string>(
+      ros::M_string{{"type", ros::message_traits::DataType<M>::value()},
+                    {"md5sum", ros::message_traits::MD5Sum<M>::value()},
+                    {"message_definition", ros::message_traits::Definition<M>::value()},
+                    {"callerid", "/lvdot"},
+                    {"latching", "1"}});
+}
+
+}  // namespace
+
+BagWriter::BagWriter(const std::string& path, const SensorRig& rig, TopicsConfig topics,
+                     FrameIds frames)
+    : bag_(std::make_unique<Bag>()),
+      path_(path),
+      rig_(rig),
+      topics_(std::move(topics)),
+      frames_(std::move(frames)) {
+  try {
+    bag_->bag.open(path, rosbag::bagmode::Write);
+  } catch (const std::exception& e) {
+    throw BagError("bag '" + path + "': cannot create it: " + e.what());
+  }
+}
+
+BagWriter::~BagWriter() {
+  try {
+    close();
+  } catch (const std::exception&) {  // a destructor must not throw
+  }
+}
+
+void BagWriter::close() {
+  if (bag_) bag_->bag.close();
+  bag_.reset();
+}
+
+template <typename M>
+void BagWriter::put(const std::string& topic, const M& message) {
+  if (!bag_) throw BagError("bag '" + path_ + "': written after close()");
+  try {
+    bag_->bag.write(topic, message.header.stamp, message);
+  } catch (const std::exception& e) {
+    throw BagError("bag '" + path_ + "': cannot write to " + topic + ": " + e.what());
+  }
+  ++messages_;
+}
+
+void BagWriter::start(double stamp) {
+  if (started_) return;
+  const msg::TFMessage tf = rigTransforms(rig_, frames_, stamp);
+  if (!bag_) throw BagError("bag '" + path_ + "': written after close()");
+  try {
+    bag_->bag.write("/tf_static", toRosTime(stamp), tf, latched<msg::TFMessage>());
+  } catch (const std::exception& e) {
+    throw BagError("bag '" + path_ + "': cannot write /tf_static: " + e.what());
+  }
+  started_ = true;
+  ++messages_;
+}
+
+bool BagWriter::write(const SensorMessage& message) {
+  if (std::holds_alternative<Detections2D>(message)) return false;
+  try {
+    start(stampOf(message));
+    if (const auto* odom = std::get_if<OdometryMsg>(&message)) {
+      put(topics_.odom, toOdometryMessage(*odom, frames_.world, frames_.body));
+    } else if (const auto* scan = std::get_if<LidarScan>(&message)) {
+      put(topics_.lidar, toPointCloud2(*scan, frames_.lidar));
+    } else if (const auto* depth = std::get_if<DepthFrame>(&message)) {
+      put(topics_.depth, toDepthImage(*depth, frames_.depth));
+      put(topics_.depth_info, toCameraInfo(rig_.depth, depth->stamp, frames_.depth));
+    } else if (const auto* color = std::get_if<ColorImage>(&message)) {
+      put(topics_.color, toColorMessage(*color, frames_.color));
+      writeColorInfo(color->stamp);
+    }
+  } catch (const ConversionError& e) {
+    throw BagError("bag '" + path_ + "': " + e.what());
+  }
+  return true;
+}
+
+void BagWriter::writeColorInfo(double stamp) {
+  try {
+    start(stamp);
+    put(topics_.color_info, toCameraInfo(rig_.color, stamp, frames_.color));
+  } catch (const ConversionError& e) {
+    throw BagError("bag '" + path_ + "': " + e.what());
+  }
+}
+
+}  // namespace lvdot::ros1

@@ -1,0 +1,31 @@
+#include "lvdot/sim/simulator.hpp"
+#include "lvdot_ros/bag_writer.hpp"
+
+namespace lvdot::ros1 {
+
+SimulationBagSummary writeSimulationBag(
+    const std::string& path, sim::Simulator& simulator, const TopicsConfig& topics,
+    const FrameIds& frames, const std::function<void(const Detections2D&)>& on_detections) {
+  SimulationBagSummary summary;
+  BagWriter writer(path, simulator.rig(), topics, frames);
+  while (const auto message = simulator.next()) {
+    if (const auto* det = std::get_if<Detections2D>(&*message)) {
+      writer.writeColorInfo(det->stamp);
+      if (on_detections) on_detections(*det);
+      ++summary.detections;
+      continue;
+    }
+    writer.write(*message);
+    if (std::holds_alternative<OdometryMsg>(*message)) ++summary.odometry;
+    if (std::holds_alternative<LidarScan>(*message)) ++summary.scans;
+    if (std::holds_alternative<DepthFrame>(*message)) ++summary.depth_frames;
+  }
+  try {
+    writer.close();
+  } catch (const std::exception& e) {
+    throw BagError("bag '" + path + "': cannot close it: " + e.what());
+  }
+  return summary;
+}
+
+}  // namespace lvdot::ros1

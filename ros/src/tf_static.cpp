@@ -1,0 +1,93 @@
+#include "lvdot_ros/tf_static.hpp"
+
+#include <cmath>
+#include <vector>
+
+namespace lvdot::ros1 {
+
+namespace {
+
+Pose toPose(const geometry_msgs::Transform_<msg::A>& t, const std::string& where) {
+  const Eigen::Vector3d p(t.translation.x, t.translation.y, t.translation.z);
+  Eigen::Quaterniond q(t.rotation.w, t.rotation.x, t.rotation.y, t.rotation.z);
+  const double norm = q.norm();
+  if (!p.allFinite() || !std::isfinite(norm) || norm < 1e-9)
+    throw ConversionError(where + ": non-finite translation or zero/non-finite quaternion");
+  q.coeffs() /= norm;
+  return makePose(p, q);
+}
+
+msg::TransformStamped toTransform(const Pose& pose, const ros::Time& stamp,
+                                  const std::string& parent, const std::string& child) {
+  msg::TransformStamped t;
+  t.header.stamp = stamp;
+  t.header.frame_id = toRos(parent);
+  t.child_frame_id = toRos(child);
+  const Eigen::Vector3d p = pose.translation();
+  const Eigen::Quaterniond q(pose.rotation());
+  t.transform.translation.x = p.x();
+  t.transform.translation.y = p.y();
+  t.transform.translation.z = p.z();
+  t.transform.rotation.w = q.w();
+  t.transform.rotation.x = q.x();
+  t.transform.rotation.y = q.y();
+  t.transform.rotation.z = q.z();
+  return t;
+}
+
+}  // namespace
+
+void StaticTransforms::add(const msg::TFMessage& message, const std::string& topic) {
+  for (const msg::TransformStamped& t : message.transforms) {
+    const std::string parent = stripSlash(toStd(t.header.frame_id));
+    const std::string child = stripSlash(toStd(t.child_frame_id));
+    const std::string where = "TFMessage on " + topic + " (" + parent + " -> " + child + ")";
+    if (parent.empty() || child.empty()) throw ConversionError(where + ": empty frame name");
+    add(parent, child, toPose(t.transform, where));
+  }
+}
+
+void StaticTransforms::add(const std::string& parent, const std::string& child,
+                           const Pose& parent_to_child) {
+  edges_[stripSlash(child)] = Edge{stripSlash(parent), parent_to_child};
+}
+
+std::pair<Pose, std::string> StaticTransforms::toRoot(const std::string& frame) const {
+  Pose pose = Pose::Identity();
+  std::string at = frame;
+  // A tree has at most size() edges above any frame; more steps means a cycle.
+  for (std::size_t steps = 0; steps <= edges_.size(); ++steps) {
+    const auto it = edges_.find(at);
+    if (it == edges_.end()) return {pose, at};
+    pose = it->second.pose * pose;
+    at = it->second.parent;
+  }
+  return {Pose::Identity(), ""};  // cycle: connected to nothing
+}
+
+std::optional<Pose> StaticTransforms::lookup(const std::string& base,
+                                             const std::string& frame) const {
+  const std::string b = stripSlash(base), f = stripSlash(frame);
+  if (b.empty() || f.empty()) return std::nullopt;
+  if (b == f) return Pose::Identity();
+  const auto [root_from_base, base_root] = toRoot(b);
+  const auto [root_from_frame, frame_root] = toRoot(f);
+  if (base_root.empty() || base_root != frame_root) return std::nullopt;
+  return root_from_base.inverse() * root_from_frame;
+}
+
+msg::TFMessage rigTransforms(const SensorRig& rig, const FrameIds& frames, double stamp) {
+  const ros::Time t = toRosTime(stamp, "tf_static stamp");
+  msg::TFMessage out;
+  out.transforms.push_back(toTransform(rig.body_to_lidar, t, frames.body, frames.lidar));
+  out.transforms.push_back(toTransform(rig.body_to_depth, t, frames.body, frames.depth));
+  if (frames.color != frames.depth) {
+    out.transforms.push_back(toTransform(rig.body_to_color, t, frames.body, frames.color));
+  } else if (!rig.body_to_color.isApprox(rig.body_to_depth, 1e-12)) {
+    throw ConversionError("depth and color share the frame '" + frames.color +
+                          "' but have different extrinsics");
+  }
+  return out;
+}
+
+}  // namespace lvdot::ros1

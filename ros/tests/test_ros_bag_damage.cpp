@@ -1,0 +1,110 @@
+// Truncated and unindexed bags: the messages before the damage come out, then a BagError
+// naming the file (or a clean end); never a crash.
+#include <gtest/gtest.h>
+
+#include <algorithm>
+#include <cstring>
+#include <fstream>
+#include <iterator>
+
+#include "ros_fixtures.hpp"
+
+using namespace lvdot;
+using namespace lvdot::ros1;
+using namespace lvdot::ros1::testing;
+
+namespace {
+
+std::vector<char> bytesOf(const std::string& path) {
+  std::ifstream in(path, std::ios::binary);
+  return {std::istreambuf_iterator<char>(in), std::istreambuf_iterator<char>()};
+}
+
+void writeBytes(const std::string& path, const std::vector<char>& bytes, std::size_t n) {
+  std::ofstream(path, std::ios::binary).write(bytes.data(), static_cast<std::streamsize>(n));
+}
+
+// Where the index starts: the bag header record's index_pos field (format 2.0).
+std::uint64_t indexPos(const std::vector<char>& bytes) {
+  const std::string key = "index_pos=";
+  const auto it = std::search(bytes.begin(), bytes.begin() + 4096, key.begin(), key.end());
+  std::uint64_t pos = 0;
+  std::memcpy(&pos, &*(it + static_cast<long>(key.size())), 8);  // little-endian host
+  return pos;
+}
+
+bool isPrefix(const std::vector<double>& part, const std::vector<double>& whole) {
+  return part.size() <= whole.size() && std::equal(part.begin(), part.end(), whole.begin());
+}
+
+struct Full {
+  std::string path;
+  std::vector<char> bytes;
+  Stamps stamps;
+};
+
+Full writeFull(const TempDir& dir) {
+  Full f;
+  f.path = dir.file("full.bag");
+  sim::Simulator simulator = officeRun();
+  writeSimulationBag(f.path, simulator);
+  BagReader reader(f.path);
+  f.stamps = readAll(reader);
+  f.bytes = bytesOf(f.path);
+  return f;
+}
+
+}  // namespace
+
+TEST(RosBagDamage, TruncatedBagsGiveTheirFirstMessagesThenBagError) {
+  TempDir dir;
+  const Full full = writeFull(dir);
+  ASSERT_EQ(full.stamps.total, 250);  // 200 odometry, 20 scans, 30 depth frames
+  const std::size_t size = full.bytes.size();
+  const std::size_t index = indexPos(full.bytes);
+  long previous = 0;
+  for (std::size_t cut :
+       {std::size_t{5}, std::size_t{13}, std::size_t{2000}, std::size_t{4200}, size / 10, size / 3,
+        size / 2 + 7, size * 9 / 10, index - 3, index + 1, size - 1}) {
+    SCOPED_TRACE("cut at " + std::to_string(cut) + " of " + std::to_string(size));
+    const std::string path = dir.file("cut.bag");
+    writeBytes(path, full.bytes, cut);
+    std::string error;
+    Stamps got;
+    try {
+      BagReader reader(path);
+      EXPECT_FALSE(reader.indexed());
+      EXPECT_FALSE(reader.damage().empty());
+      got = readAll(reader, &error);
+      EXPECT_EQ(reader.progress(), 1.0);
+    } catch (const BagError& e) {  // at open: nothing usable before the damage
+      error = e.what();
+    }
+    EXPECT_NE(error.find(path), std::string::npos) << error;
+    for (int s = 0; s < 4; ++s) EXPECT_TRUE(isPrefix(got.of[s], full.stamps.of[s])) << s;
+    EXPECT_GE(got.total, previous);  // a longer piece gives at least as much
+    previous = got.total;
+    if (cut >= size / 10) {
+      EXPECT_GT(got.total, 0);
+    }
+    if (cut >= index) {
+      EXPECT_EQ(got.total, full.stamps.total);  // only the index is lost
+    }
+  }
+}
+
+TEST(RosBagDamage, UnindexedBagIsReadInFullByScanning) {
+  TempDir dir;
+  const Full full = writeFull(dir);
+  // A recording stopped before its index was written ends exactly where the index begins.
+  const std::string path = dir.file("unindexed.bag");
+  writeBytes(path, full.bytes, indexPos(full.bytes));
+  BagReader reader(path);
+  EXPECT_FALSE(reader.indexed());
+  EXPECT_EQ(reader.damage(), "");
+  EXPECT_TRUE(reader.rigSources().lidar_extrinsics);  // tf_static found by the scan
+  EXPECT_TRUE(reader.rigSources().depth_intrinsics);
+  const Stamps got = readAll(reader);  // no BagError: the records end cleanly
+  for (int s = 0; s < 4; ++s) EXPECT_EQ(got.of[s], full.stamps.of[s]) << s;
+  EXPECT_EQ(reader.counts().at("/livox/lidar").read, 20);
+}
