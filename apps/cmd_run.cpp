@@ -60,6 +60,15 @@ std::unique_ptr<Detector2D> colorDetector(const Config& config, const ros1::BagR
   return detector;
 }
 
+// The configured topic a message came from, for error messages.
+std::string topicOf(const SensorMessage& msg, const TopicsConfig& topics) {
+  if (std::holds_alternative<LidarScan>(msg)) return topics.lidar;
+  if (std::holds_alternative<DepthFrame>(msg)) return topics.depth;
+  if (std::holds_alternative<ColorImage>(msg)) return topics.color;
+  if (std::holds_alternative<Detections2D>(msg)) return "det2d";
+  return topics.odom;
+}
+
 struct BagRun {
   long frames = 0;
   double first_stamp = 0.0, last_stamp = 0.0;
@@ -109,7 +118,13 @@ int runBag(const RunOptions& o) {
       // Replayed 2D boxes join the bag's stream in stamp order.
       while (next_2d < det2d.frames.size() && det2d.frames[next_2d].stamp <= stamp)
         take(pipeline.process(det2d.frames[next_2d++]));
-      take(pipeline.process(*msg));
+      try {
+        take(pipeline.process(*msg));
+      } catch (const std::invalid_argument& e) {  // e.g. an image that does not fit its camera
+        throw ros1::BagError(o.bag + ": " + topicOf(*msg, config.topics) + ": " + e.what());
+      } catch (const DepthFormatError& e) {
+        throw ros1::BagError(o.bag + ": " + topicOf(*msg, config.topics) + ": " + e.what());
+      }
       if (first) run.first_stamp = stamp;
       first = false;
       run.last_stamp = std::max(run.last_stamp, stamp);

@@ -128,3 +128,34 @@ TEST(PipelineScenario, FusedBeatsLidarOnlyOnOfficeAndCrowd) {
     EXPECT_GT(findThreshold(f, iou)->f1, findThreshold(l, iou)->f1) << "IoU " << iou;
   }
 }
+
+namespace {
+// A stand-in color detector that finds one box in every image.
+class OneBox : public Detector2D {
+ public:
+  Detections2D detect(const ColorImage& image) override {
+    return Detections2D{image.stamp, {Detection2D{Box2{10, 10, 50, 100}, 0.9, "person"}}, 0};
+  }
+};
+}  // namespace
+
+TEST(PipelineFusion, ColorImagesGoThroughTheDetectorAndMustFitTheCamera) {
+  Pipeline with(Config{}, Mode::kFused, std::make_unique<OneBox>());
+  for (int i = 0; i <= 10; ++i) with.process(OdometryMsg{0.01 * i, Pose::Identity()});
+  with.process(ColorImage{0.05, cv::Mat(480, 640, CV_8UC3, cv::Scalar::all(0))});
+  with.flush();
+  EXPECT_EQ(with.counters().color_images, 1);
+  EXPECT_EQ(with.counters().boxes_processed, 1);
+  try {
+    with.process(ColorImage{0.06, cv::Mat(240, 320, CV_8UC3, cv::Scalar::all(0))});
+    FAIL() << "a 320x240 image for a 640x480 camera was accepted";
+  } catch (const std::invalid_argument& e) {
+    EXPECT_NE(std::string(e.what()).find("320x240"), std::string::npos) << e.what();
+    EXPECT_NE(std::string(e.what()).find("640x480"), std::string::npos) << e.what();
+  }
+  // Without a detector color images are counted, not used.
+  Pipeline without(Config{}, Mode::kFused);
+  without.process(ColorImage{0.05, cv::Mat(480, 640, CV_8UC3, cv::Scalar::all(0))});
+  EXPECT_EQ(without.counters().color_images_undetected, 1);
+  EXPECT_EQ(without.counters().boxes_processed, 0);
+}
