@@ -3,12 +3,12 @@
 // messages of a bag whose recording was cut short or whose end is damaged, and stops with
 // a description of the damage at the first record it cannot read.
 #include <cstdint>
-#include <fstream>
 #include <functional>
 #include <map>
 #include <string>
 #include <vector>
 
+#include "bag_format.hpp"
 #include "bag_source.hpp"
 
 namespace lvdot::ros1::detail {
@@ -24,38 +24,26 @@ class RecordScanner {
   using Want = std::function<bool(const Connection&)>;
 
   // Throws BagError naming the file when it cannot be opened or is not a v2.0 bag.
-  explicit RecordScanner(const std::string& path);
+  explicit RecordScanner(const std::string& path) : file_(path) {}
 
   // The next message record; false at the end of the file or at damage (see damage()).
   bool next(ScannedMessage& out, const Want& want);
   // Where and why the scan stopped early ("" after a clean end).
-  const std::string& damage() const { return damage_; }
+  const std::string& damage() const { return file_.error(); }
 
  private:
-  using Fields = std::map<std::string, std::string>;
-  struct Record {
-    Fields header;
-    std::uint32_t data_len = 0;
-  };
-
   bool readTopRecord();
-  bool readRecordHeader(Record& record);
   bool loadChunk(const Record& record);
   bool nextInChunk(ScannedMessage& out, const Want& want);
   void addConnection(const Fields& header, const std::uint8_t* data, std::size_t size);
-  bool readBytes(std::size_t n, std::vector<std::uint8_t>& out);
-  bool skip(std::uint64_t n);
   bool fail(const std::string& what);
 
-  std::string path_;
-  std::ifstream in_;
-  std::uint64_t size_ = 0, pos_ = 0;
+  RecordFile file_;
   std::vector<std::uint8_t> chunk_;  // the current chunk's records, uncompressed
   std::size_t chunk_pos_ = 0;
   std::uint64_t chunk_start_ = 0;  // file offset of the chunk's data
   bool in_chunk_ = false, chunk_cut_ = false;
   std::map<std::uint32_t, Connection> connections_;
-  std::string damage_;
 };
 
 }  // namespace lvdot::ros1::detail

@@ -6,6 +6,7 @@
 #include <cstring>
 #include <fstream>
 #include <iterator>
+#include <set>
 
 #include "ros_fixtures.hpp"
 
@@ -107,4 +108,36 @@ TEST(RosBagDamage, UnindexedBagIsReadInFullByScanning) {
   const Stamps got = readAll(reader);  // no BagError: the records end cleanly
   for (int s = 0; s < 4; ++s) EXPECT_EQ(got.of[s], full.stamps.of[s]) << s;
   EXPECT_EQ(reader.counts().at("/livox/lidar").read, 20);
+}
+
+TEST(RosBagDamage, CorruptRecordHeadersNeverCrash) {
+  TempDir dir;
+  const Full full = writeFull(dir);
+  // Garble a few bytes next to record header fields (lengths, op codes, connection ids,
+  // the index) — what breaks parsers — at 24 places spread over the file.
+  std::vector<std::size_t> marks;
+  for (const std::string key : {"op=", "conn=", "index_pos=", "chunk_pos=", "count="})
+    for (auto it = full.bytes.begin();
+         (it = std::search(it, full.bytes.end(), key.begin(), key.end())) != full.bytes.end(); ++it)
+      marks.push_back(static_cast<std::size_t>(it - full.bytes.begin()));
+  std::sort(marks.begin(), marks.end());
+  ASSERT_GT(marks.size(), 100u);
+  const std::set<double> stamps(full.stamps.of[0].begin(), full.stamps.of[0].end());
+  const std::string path = dir.file("corrupt.bag");
+  for (int k = 0; k < 24; ++k) {
+    const std::size_t at = marks[marks.size() * k / 24] - 4 + k % 8;
+    SCOPED_TRACE("garbled at " + std::to_string(at));
+    std::vector<char> bytes = full.bytes;
+    for (std::size_t i = at; i < at + 3; ++i) bytes[i] = static_cast<char>(0xF7 - 13 * k);
+    writeBytes(path, bytes, bytes.size());
+    Stamps got;
+    try {
+      BagReader reader(path);
+      std::string error;
+      got = readAll(reader, &error);
+    } catch (const BagError&) {  // at open
+    }
+    EXPECT_LE(got.total, full.stamps.total);
+    for (double t : got.of[0]) EXPECT_TRUE(stamps.count(t)) << t;  // no made-up odometry
+  }
 }

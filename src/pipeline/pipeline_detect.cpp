@@ -19,17 +19,25 @@ void Pipeline::runDetector(const SensorMessage& msg) {
   if (const auto* boxes = std::get_if<Detections2D>(&msg)) addBoxes(*boxes);
 }
 
-void Pipeline::detectLidar(const LidarScan& scan) {
-  if (!(scan.stamp > last_scan_stamp_)) {
-    ++counters_.scans_out_of_order;
-    return;
+std::optional<Pose> Pipeline::poseFor(double stamp, double& last, long& out_of_order,
+                                      long& no_pose) const {
+  if (!(stamp > last)) {
+    ++out_of_order;
+    return std::nullopt;
   }
-  const auto body = poses_.at(scan.stamp, config_.pipeline.max_pose_gap);
+  const auto body = poses_.at(stamp, config_.pipeline.max_pose_gap);
   if (!body) {
-    ++counters_.scans_no_pose;
-    return;
+    ++no_pose;
+    return std::nullopt;
   }
-  last_scan_stamp_ = scan.stamp;
+  last = stamp;
+  return body;
+}
+
+void Pipeline::detectLidar(const LidarScan& scan) {
+  const auto body =
+      poseFor(scan.stamp, last_scan_stamp_, counters_.scans_out_of_order, counters_.scans_no_pose);
+  if (!body) return;
   ++counters_.scans_processed;
   const Pose world_from_lidar = *body * rig_.body_to_lidar;
   LidarDetections det;
@@ -43,16 +51,9 @@ void Pipeline::detectLidar(const LidarScan& scan) {
 }
 
 void Pipeline::detectDepth(const DepthFrame& depth) {
-  if (!(depth.stamp > last_depth_stamp_)) {
-    ++counters_.depth_out_of_order;
-    return;
-  }
-  const auto body = poses_.at(depth.stamp, config_.pipeline.max_pose_gap);
-  if (!body) {
-    ++counters_.depth_no_pose;
-    return;
-  }
-  last_depth_stamp_ = depth.stamp;
+  const auto body = poseFor(depth.stamp, last_depth_stamp_, counters_.depth_out_of_order,
+                            counters_.depth_no_pose);
+  if (!body) return;
   ++counters_.depth_processed;
   const Pose world_from_camera = *body * rig_.body_to_depth;
   VisualDepthResult det;
@@ -83,16 +84,9 @@ void Pipeline::detectColor(const ColorImage& image) {
 }
 
 void Pipeline::addBoxes(const Detections2D& boxes) {
-  if (!(boxes.stamp > last_color_stamp_)) {
-    ++counters_.boxes_out_of_order;
-    return;
-  }
-  const auto body = poses_.at(boxes.stamp, config_.pipeline.max_pose_gap);
-  if (!body) {
-    ++counters_.boxes_no_pose;
-    return;
-  }
-  last_color_stamp_ = boxes.stamp;
+  const auto body = poseFor(boxes.stamp, last_color_stamp_, counters_.boxes_out_of_order,
+                            counters_.boxes_no_pose);
+  if (!body) return;
   ++counters_.boxes_processed;
   CameraView view{rig_.color, (*body * rig_.body_to_color).inverse(), {}};
   for (const Detection2D& b : boxes.boxes) {  // the dynamic classes only (a replay has all)

@@ -68,6 +68,9 @@ class Pipeline {
 
   void drain(bool all, std::vector<ObstacleFrame>& out);
   void runDetector(const SensorMessage& msg);
+  // The body pose at a sensor message's stamp, or none — counted as out of order (stamp
+  // not after `last`, the stream's previous one) or as without a pose; advances `last`.
+  std::optional<Pose> poseFor(double stamp, double& last, long& out_of_order, long& no_pose) const;
   void detectLidar(const LidarScan& scan);
   void detectDepth(const DepthFrame& frame);
   void detectColor(const ColorImage& image);

@@ -56,8 +56,9 @@ class BagReader {
   // geometry_msgs/PoseStamped) — both with the bag's topics and types listed — or has a
   // used topic of the wrong type. Topics and counts come from the bag's index (rosbag); a
   // bag without one (recording cut short) or with a damaged one is scanned for them. The
-  // messages are always read by a scan of the records that checks every length, in file
-  // order, memory bounded by one chunk and the reorder window.
+  // messages are always read by a scan of the records that checks every length (rosbag
+  // trusts its index and can crash on a corrupt one), in file order — the receive order
+  // of a recorded bag — with memory bounded by one chunk and the reorder window.
   explicit BagReader(const std::string& path, BagReaderOptions options = {});
   ~BagReader();
   BagReader(BagReader&&) noexcept;
@@ -80,8 +81,8 @@ class BagReader {
   const std::map<std::string, TopicCounts>& counts() const;
   // Oddities that did not stop reading (an unusable camera_info or transform, …).
   const std::vector<std::string>& warnings() const;
-  bool indexed() const;        // false: read by scanning records (no usable index)
-  std::string damage() const;  // what the scan found wrong up front ("" if intact)
+  bool indexed() const;        // false: the bag's index was missing or unreadable
+  std::string damage() const;  // what the scan of an unindexed bag found wrong, "" if none
   double progress() const;     // fraction of the bag's time span delivered, 0…1
 
  private:
