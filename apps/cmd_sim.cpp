@@ -22,12 +22,14 @@ struct SimCommandOptions {
   double duration = 20.0;
   std::string out = "lvdot-sim";
   std::string config;
+  double camera_rate = 15.0;  // depth and color frames per second
 };
 
 int runSim(const SimCommandOptions& o) {
   const Config config = o.config.empty() ? Config{} : loadConfig(o.config);
   sim::SimOptions options;  // as `lvdot demo` in the camera and fused modes
   options.duration = o.duration;
+  options.depth.rate = options.color.rate = o.camera_rate;
   sim::Simulator simulator(o.scenario, o.seed, config.rig.toRig(), options);
   std::filesystem::create_directories(o.out);
   const std::string det2d_path = o.out + "/det2d.jsonl";
@@ -58,6 +60,9 @@ Command addSimCommand(CLI::App& app) {
       ->capture_default_str()
       ->check(CLI::Range(0.5, 3600.0));
   app.add_option("--out", o->out, "output folder")->capture_default_str();
+  app.add_option("--camera-rate", o->camera_rate, "depth and color frames per second")
+      ->capture_default_str()
+      ->check(CLI::Range(1.0, 60.0));
   app.add_option("--config", o->config, "YAML configuration (topics, rig) read over the defaults");
   return [o] { return runSim(*o); };
 }

@@ -41,7 +41,8 @@ roscore -p "$port" >"$tmp/roscore.log" 2>&1 &
 pids+=($!)
 
 # While roscore starts (~4 s): the bag, and the reference run on it.
-"$lvdot" sim --scenario office --seed 1 --duration 8 --out "$tmp/sim" >/dev/null
+# LVDOT_IT_SIM_ARGS adds options, e.g. "--camera-rate 30" for a 30 Hz camera.
+"$lvdot" sim --scenario office --seed 1 --duration 8 --out "$tmp/sim" ${LVDOT_IT_SIM_ARGS:-} >/dev/null
 "$lvdot" run --bag "$tmp/sim/scene.bag" --det2d "$tmp/sim/det2d.jsonl" --out "$tmp/run" >/dev/null
 
 for i in $(seq 30); do
