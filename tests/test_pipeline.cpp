@@ -6,32 +6,17 @@
 #include "lvdot/io/tracks_jsonl.hpp"
 #include "lvdot/pipeline/pipeline.hpp"
 #include "lvdot/sim/simulator.hpp"
+#include "pipeline_fixtures.hpp"
 
 using namespace lvdot;
 
 namespace {
 
-struct SimRun {
-  std::vector<ObstacleFrame> frames;
-  std::vector<TruthFrame> truth;
-  PipelineCounters counters;
-};
+using test::SimRun;
 
 SimRun runMode(const Config& config, Mode mode, const std::string& scenario, std::uint64_t seed,
                double duration) {
-  sim::SimOptions options;
-  options.duration = duration;
-  options.depth.enabled = mode != Mode::kLidar;
-  options.color.enabled = false;
-  sim::Simulator simulator(scenario, seed, config.rig.toRig(), options);
-  Pipeline pipeline(config, mode);
-  SimRun run;
-  while (auto msg = simulator.next())
-    for (auto& f : pipeline.process(*msg)) run.frames.push_back(std::move(f));
-  for (auto& f : pipeline.flush()) run.frames.push_back(std::move(f));
-  run.truth = simulator.truth();
-  run.counters = pipeline.counters();
-  return run;
+  return test::simulateRun(config, mode, scenario, seed, duration, false);
 }
 
 SimRun runLidar(const std::string& scenario, std::uint64_t seed, double duration) {

@@ -5,32 +5,16 @@
 #include "lvdot/io/tracks_jsonl.hpp"
 #include "lvdot/pipeline/pipeline.hpp"
 #include "lvdot/sim/simulator.hpp"
+#include "pipeline_fixtures.hpp"
 
 using namespace lvdot;
 
 namespace {
 
-struct FusedRun {
-  std::vector<ObstacleFrame> frames;
-  std::vector<TruthFrame> truth;
-  PipelineCounters counters;
-};
+using FusedRun = test::SimRun;
 
 FusedRun simulate(Mode mode, const std::string& scenario, std::uint64_t seed, double duration) {
-  const Config config;
-  sim::SimOptions options;
-  options.duration = duration;
-  options.depth.enabled = mode != Mode::kLidar;
-  options.color.enabled = mode != Mode::kLidar;
-  sim::Simulator simulator(scenario, seed, config.rig.toRig(), options);
-  Pipeline pipeline(config, mode);
-  FusedRun run;
-  while (auto msg = simulator.next())
-    for (auto& f : pipeline.process(*msg)) run.frames.push_back(std::move(f));
-  for (auto& f : pipeline.flush()) run.frames.push_back(std::move(f));
-  run.truth = simulator.truth();
-  run.counters = pipeline.counters();
-  return run;
+  return test::simulateRun(Config{}, mode, scenario, seed, duration, mode != Mode::kLidar);
 }
 
 // A person standing 3 m ahead of the LiDAR, as its points (LiDAR frame, 2 cm apart).
