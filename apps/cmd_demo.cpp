@@ -95,7 +95,8 @@ int runDemo(const DemoOptions& o) {
   std::string debug_note;
   if (o.debug_images && !picture.depth.depth.empty()) {
     writeImage(o.out + "/depth_boxes.png",
-               renderDepthBoxes(picture.depth, config.rig.toRig().depth, config.depth.max_depth));
+               renderDepthBoxes(picture.depth, config.rig.toRig().cameras.front().depth,
+                                config.depth.max_depth));
     writeImage(o.out + "/udepth.png", renderUDepthMap(picture.depth));
     debug_note = ", depth_boxes.png, udepth.png";
   } else if (o.debug_images) {

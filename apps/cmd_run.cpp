@@ -61,12 +61,29 @@ std::unique_ptr<Detector2D> colorDetector(const Config& config, const ros1::BagR
 }
 
 // The configured topic a message came from, for error messages.
-std::string topicOf(const SensorMessage& msg, const TopicsConfig& topics) {
-  if (std::holds_alternative<LidarScan>(msg)) return topics.lidar;
-  if (std::holds_alternative<DepthFrame>(msg)) return topics.depth;
-  if (std::holds_alternative<ColorImage>(msg)) return topics.color;
+std::string topicOf(const SensorMessage& msg, const Config& config) {
+  const auto camera = [&](int i) -> const CameraTopics* {
+    const auto& cams = config.rig.cameras;
+    return i >= 0 && static_cast<std::size_t>(i) < cams.size()
+               ? &cams[static_cast<std::size_t>(i)].topics
+               : nullptr;
+  };
+  if (std::holds_alternative<LidarScan>(msg)) return config.topics.lidar;
+  if (const auto* d = std::get_if<DepthFrame>(&msg))
+    return camera(d->camera) ? camera(d->camera)->depth
+                             : "depth of camera " + std::to_string(d->camera);
+  if (const auto* c = std::get_if<ColorImage>(&msg))
+    return camera(c->camera) ? camera(c->camera)->color
+                             : "color of camera " + std::to_string(c->camera);
   if (std::holds_alternative<Detections2D>(msg)) return "det2d";
-  return topics.odom;
+  return config.topics.odom;
+}
+
+// Each camera's color image size, for checking replayed 2D boxes.
+std::vector<std::array<int, 2>> colorSizes(const SensorRig& rig) {
+  std::vector<std::array<int, 2>> sizes;
+  for (const CameraRig& c : rig.cameras) sizes.push_back({c.color.width, c.color.height});
+  return sizes;
 }
 
 struct BagRun {
@@ -80,14 +97,16 @@ int runBag(const RunOptions& o) {
   const Mode mode = parseMode(o.mode);
   const bool replay_2d = !o.det2d.empty();
   ros1::BagReader reader(o.bag, readerOptions(config, mode, replay_2d));
-  config.rig = RigConfig::fromRig(reader.rig());
+  config.rig.update(reader.rig());
   for (const std::string& w : reader.warnings()) std::cerr << "lvdot run: warning: " << w << "\n";
   if (!reader.damage().empty())
     std::cerr << "lvdot run: warning: " << o.bag << ": " << reader.damage() << "\n";
 
   Det2dReadResult det2d;
   if (replay_2d) {
-    det2d = readDet2d(o.det2d, reader.rig().color.width, reader.rig().color.height);
+    if (reader.rig().cameras.empty())
+      throw std::invalid_argument("--det2d needs a camera, but rig.cameras is empty");
+    det2d = readDet2d(o.det2d, colorSizes(reader.rig()));
     for (const std::string& w : det2d.warnings) std::cerr << "lvdot run: warning: " << w << "\n";
   }
   std::filesystem::create_directories(o.out);
@@ -121,9 +140,9 @@ int runBag(const RunOptions& o) {
       try {
         take(pipeline.process(*msg));
       } catch (const std::invalid_argument& e) {  // e.g. an image that does not fit its camera
-        throw ros1::BagError(o.bag + ": " + topicOf(*msg, config.topics) + ": " + e.what());
+        throw ros1::BagError(o.bag + ": " + topicOf(*msg, config) + ": " + e.what());
       } catch (const DepthFormatError& e) {
-        throw ros1::BagError(o.bag + ": " + topicOf(*msg, config.topics) + ": " + e.what());
+        throw ros1::BagError(o.bag + ": " + topicOf(*msg, config) + ": " + e.what());
       }
       if (first) run.first_stamp = stamp;
       first = false;

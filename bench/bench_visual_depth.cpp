@@ -22,11 +22,12 @@ const DepthFixture& officeFrames() {
     options.color.enabled = false;
     const lvdot::sim::Simulator sim("office", 1, config.rig.toRig(), options);
     DepthFixture out;
-    out.camera = config.rig.toRig().depth;
+    out.camera = config.rig.toRig().cameras.front().depth;
     for (int k = 0; k < 300; k += 30) {
       out.frames.push_back(sim.depthFrame(k).frame);
       const double t = sim.timeOf(lvdot::sim::Simulator::kDepth, k);
-      out.poses.push_back(sim.world().robotPose(t) * config.rig.toRig().body_to_depth);
+      out.poses.push_back(sim.world().robotPose(t) *
+                          config.rig.toRig().cameras.front().body_to_depth);
     }
     return out;
   }();

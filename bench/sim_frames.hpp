@@ -21,9 +21,9 @@ inline DepthFixture officeDepthFrame(int k) {
   DepthFixture out;
   out.frame = sim.depthFrame(k).frame;
   out.frame.stamp = sim.stampOf(sim::Simulator::kDepth, k);
-  out.camera = rig.depth;
-  out.world_from_camera =
-      sim.world().robotPose(sim.timeOf(sim::Simulator::kDepth, k)) * rig.body_to_depth;
+  out.camera = rig.cameras.front().depth;
+  out.world_from_camera = sim.world().robotPose(sim.timeOf(sim::Simulator::kDepth, k)) *
+                          rig.cameras.front().body_to_depth;
   return out;
 }
 

@@ -215,8 +215,10 @@ TEST(DepthDbscan, SimulatedPersonIsFoundDespiteNoiseAndHoles) {
   const Box3 truth = boxOf(2.75, 3.25, -0.25, 0.25, 0, 1.8);
   const DepthDbscanDetector det(DepthDetectorConfig{}, config.whole_box);
   for (int k = 0; k < 3; ++k) {
-    const Pose pose = w.robotPose(sim.timeOf(sim::Simulator::kDepth, k)) * sim.rig().body_to_depth;
-    const DepthDetections out = det.detect(sim.depthFrame(k).frame, sim.rig().depth, pose);
+    const Pose pose =
+        w.robotPose(sim.timeOf(sim::Simulator::kDepth, k)) * sim.rig().cameras[0].body_to_depth;
+    const DepthDetections out =
+        det.detect(sim.depthFrame(k).frame, sim.rig().cameras[0].depth, pose);
     ASSERT_EQ(out.detections.size(), 1u) << "frame " << k;
     const Box3& b = out.detections[0].box;
     EXPECT_NEAR(b.center.x(), 3.0, 0.1);

@@ -246,10 +246,12 @@ TEST(SimDetector, VisiblePersonGetsAJitteredWholeBox) {
   World w = bareWorld(8.0);
   w.people.push_back(standing(1, 3.0, 0.3));
   Simulator sim(w, defaultRig(), quiet());
-  const Pose cam = w.robotPose(0.0) * sim.rig().body_to_color;
-  const Box2 expected = *sim.rig().color.projectBox(w.actorsAt(0.0)[0].box, cam.inverse());
-  EXPECT_DOUBLE_EQ(
-      visibleFraction(w.sceneAt(0.0), 0, w.actorsAt(0.0)[0].cylinder, cam, sim.rig().color), 1.0);
+  const Pose cam = w.robotPose(0.0) * sim.rig().cameras[0].body_to_color;
+  const Box2 expected =
+      *sim.rig().cameras[0].color.projectBox(w.actorsAt(0.0)[0].box, cam.inverse());
+  EXPECT_DOUBLE_EQ(visibleFraction(w.sceneAt(0.0), 0, w.actorsAt(0.0)[0].cylinder, cam,
+                                   sim.rig().cameras[0].color),
+                   1.0);
   for (int k = 0; k < 10; ++k) {
     const Detections2D d = sim.detections(k);
     ASSERT_EQ(d.boxes.size(), 1u);
@@ -271,8 +273,9 @@ TEST(SimDetector, OccludedPersonIsMissed) {
   w.cylinders.push_back({"pillar", Cylinder{Eigen::Vector2d(2.5, 0.0), 0.4, 0.0, 2.8}});
   w.people.push_back(standing(1, 4.0, 0.0));
   Simulator sim(w, defaultRig(), quiet());
-  const Pose cam = w.robotPose(0.0) * sim.rig().body_to_color;
-  EXPECT_EQ(visibleFraction(w.sceneAt(0.0), 0, w.actorsAt(0.0)[0].cylinder, cam, sim.rig().color),
+  const Pose cam = w.robotPose(0.0) * sim.rig().cameras[0].body_to_color;
+  EXPECT_EQ(visibleFraction(w.sceneAt(0.0), 0, w.actorsAt(0.0)[0].cylinder, cam,
+                            sim.rig().cameras[0].color),
             0.0);
   for (int k = 0; k < 10; ++k) EXPECT_TRUE(sim.detections(k).boxes.empty());
   // Behind the camera is not in view either.

@@ -265,6 +265,8 @@ TEST(SimSimulator, MetaDescribesTheRun) {
   EXPECT_EQ(m["options"]["duration"], 2.0);
   EXPECT_EQ(m["static"].size(), sim.world().boxes.size() + sim.world().cylinders.size());
   EXPECT_EQ(m["actors"].size(), sim.world().people.size() + sim.world().carts.size());
-  EXPECT_EQ(m["rig"]["depth"]["fx"], 337.2);
+  ASSERT_EQ(m["rig"]["cameras"].size(), 1u);
+  EXPECT_EQ(m["rig"]["cameras"][0]["name"], "front");
+  EXPECT_EQ(m["rig"]["cameras"][0]["depth"]["fx"], 337.2);
   EXPECT_EQ(m["room"]["max"][2], sim.world().room.height);
 }

@@ -19,7 +19,7 @@ constexpr float kInf = std::numeric_limits<float>::infinity();
 
 // The D435i-like depth camera of the default rig: 87° × 58°.
 PinholeCamera d435() {
-  return Config{}.rig.toRig().depth;
+  return Config{}.rig.toRig().cameras[0].depth;
 }
 
 }  // namespace

@@ -35,7 +35,8 @@ const OfficeRun& office() {
     for (std::int64_t k = 0; k < sim.frameCount(Simulator::kDepth); k += 10) {
       DepthResult r = sim.depthFrame(k);
       const double t = sim.timeOf(Simulator::kDepth, k);
-      out.frames.push_back({std::move(r.frame), sim.world().robotPose(t) * rig.body_to_depth,
+      out.frames.push_back({std::move(r.frame),
+                            sim.world().robotPose(t) * rig.cameras[0].body_to_depth,
                             sim.world().actorsAt(t), std::move(r.pixels_per_actor)});
     }
     return out;
@@ -70,7 +71,7 @@ struct Score {
 
 Score scoreOffice(const UDepthConfig& config) {
   const UDepthDetector detector(config, Config{}.whole_box);
-  const PinholeCamera camera = Config{}.rig.toRig().depth;
+  const PinholeCamera camera = Config{}.rig.toRig().cameras[0].depth;
   Score s;
   for (const SimFrame& f : office().frames) {
     const UDepthResult out = detector.detect(f.frame, camera, f.world_from_camera);
@@ -120,7 +121,7 @@ TEST(UDepthSim, WholeBoxesFromPointsBeatTheReferenceBoxes) {
 TEST(UDepthSim, ResultsDependOnlyOnTheFrame) {
   const auto& frames = office().frames;
   const UDepthDetector detector(UDepthConfig{}, WholeBoxConfig{});
-  const PinholeCamera camera = Config{}.rig.toRig().depth;
+  const PinholeCamera camera = Config{}.rig.toRig().cameras[0].depth;
   const UDepthResult first =
       detector.detect(frames[15].frame, camera, frames[15].world_from_camera);
   detector.detect(frames[3].frame, camera, frames[3].world_from_camera);  // reuses the scratch

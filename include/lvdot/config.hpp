@@ -4,6 +4,7 @@
 #include <Eigen/Core>
 #include <array>
 #include <string>
+#include <vector>
 
 #include "lvdot/color/yolo_config.hpp"
 #include "lvdot/core/rig.hpp"
@@ -17,31 +18,50 @@
 
 namespace lvdot {
 
-// Topic names of FORMATS.md §1.
+// Topic names of FORMATS.md §1 (the cameras' are in their CameraConfig).
 struct TopicsConfig {
   std::string lidar = "/livox/lidar";
-  std::string depth = "/camera/depth/image_rect_raw";
-  std::string depth_info = "/camera/depth/camera_info";
-  std::string color = "/camera/color/image_raw";
-  std::string color_info = "/camera/color/camera_info";
   std::string odom = "/odom";
   std::string pose = "/pose";
 };
 
-// Mounting and intrinsics, used when the bag has no tf_static / camera_info.
-// Matrices are row-major 4×4 poses of the sensor in the body frame (p_body = T · p_sensor).
-struct RigConfig {
-  Eigen::Matrix4d body_to_lidar = Eigen::Matrix4d::Identity();
-  Eigen::Matrix4d body_to_camera_depth = Eigen::Matrix4d::Identity();
+// One RGB-D camera's topics (a RealSense driver's defaults).
+struct CameraTopics {
+  std::string depth = "/camera/depth/image_rect_raw";
+  std::string depth_info = "/camera/depth/camera_info";
+  std::string color = "/camera/color/image_raw";
+  std::string color_info = "/camera/color/camera_info";
+};
+
+// One RGB-D camera: its topics, and the mounts and intrinsics used when the bag has no
+// tf_static / camera_info. Matrices are row-major 4×4 poses of the sensor's optical frame
+// in the body frame (p_body = T · p_sensor).
+struct CameraConfig {
+  std::string name = "front";  // for messages and debug pictures; unique
+  CameraTopics topics;
+  Eigen::Matrix4d body_to_depth = Eigen::Matrix4d::Identity();
   std::array<double, 4> depth_intrinsics{337.2, 432.9, 320.0, 240.0};  // fx, fy, cx, cy
   std::array<int, 2> depth_size{640, 480};                             // width, height
-  Eigen::Matrix4d body_to_camera_color = Eigen::Matrix4d::Identity();
+  Eigen::Matrix4d body_to_color = Eigen::Matrix4d::Identity();
   std::array<double, 4> color_intrinsics{615.0, 615.0, 320.0, 240.0};
   std::array<int, 2> color_size{640, 480};
 
-  RigConfig();  // a Mid-360 10 cm above the body origin, a D435i 10 cm ahead looking forward
+  CameraConfig();  // a D435i 10 cm ahead of the body origin, looking forward
+  CameraRig toRig() const;
+};
+
+// Where the sensors sit. Matrices as in CameraConfig.
+struct RigConfig {
+  Eigen::Matrix4d body_to_lidar = Eigen::Matrix4d::Identity();
+  // The cameras, the primary first (see SensorRig::cameras); an empty list: no camera.
+  std::vector<CameraConfig> cameras{CameraConfig{}};
+
+  RigConfig();  // a Mid-360 10 cm above the body origin and one forward D435i
   SensorRig toRig() const;
-  static RigConfig fromRig(const SensorRig& rig);  // e.g. a rig read from a bag
+  // Takes mounts and intrinsics from `rig` (e.g. read from a bag), keeping names and
+  // topics; `rig` must have as many cameras.
+  void update(const SensorRig& rig);
+  std::vector<CameraTopics> cameraTopics() const;
 };
 
 struct PipelineConfig {

@@ -7,25 +7,30 @@
 
 namespace lvdot::ros1 {
 
-namespace {
-
-int index(Sensor s) {
-  return static_cast<int>(s);
-}
-
-}  // namespace
-
 NodeCore::NodeCore(NodeOptions options)
-    : options_(std::move(options)), buffer_(options_.reorder_window) {}
+    : options_(std::move(options)),
+      cameras_(options_.config.rig.cameras.size()),
+      buffer_(options_.reorder_window) {}
 
-void NodeCore::setFrame(Sensor sensor, const std::string& frame) {
-  std::string& f = frames_[index(sensor)];
-  if (f.empty()) f = stripSlash(frame);
+NodeCore::CameraFacts* NodeCore::facts(int camera) {
+  if (camera < 0 || static_cast<std::size_t>(camera) >= cameras_.size()) return nullptr;
+  return &cameras_[static_cast<std::size_t>(camera)];
 }
 
-void NodeCore::setCamera(Sensor sensor, const PinholeCamera& camera) {
-  auto& c = cameras_[index(sensor)];
-  if (!c && camera.valid()) c = camera;
+void NodeCore::setFrame(Sensor sensor, const std::string& frame, int camera) {
+  CameraFacts* c = facts(camera);
+  std::string* f = sensor == Sensor::kLidar   ? &lidar_frame_
+                   : !c                       ? nullptr
+                   : sensor == Sensor::kDepth ? &c->depth_frame
+                                              : &c->color_frame;
+  if (f && f->empty()) *f = stripSlash(frame);
+}
+
+void NodeCore::setCamera(Sensor sensor, const PinholeCamera& intrinsics, int camera) {
+  CameraFacts* c = facts(camera);
+  if (!c || sensor == Sensor::kLidar) return;
+  auto& known = sensor == Sensor::kDepth ? c->depth : c->color;
+  if (!known && intrinsics.valid()) known = intrinsics;
 }
 
 void NodeCore::setBodyFrame(const std::string& frame) {
@@ -77,9 +82,9 @@ void NodeCore::process(const SensorMessage& message, std::vector<ObstacleFrame>&
       std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - t0).count();
 }
 
-void NodeCore::resolveExtrinsics(const std::string& frame, Pose& pose, const char* what) {
+void NodeCore::resolveExtrinsics(const std::string& frame, Pose& pose, const std::string& what) {
   if (frame.empty() || tf_.empty()) {
-    notes_.push_back(std::string(what) + " extrinsics from the configuration (no " +
+    notes_.push_back(what + " extrinsics from the configuration (no " +
                      (frame.empty() ? "frame name" : "/tf_static") + " yet)");
     return;
   }
@@ -87,27 +92,33 @@ void NodeCore::resolveExtrinsics(const std::string& frame, Pose& pose, const cha
     pose = *found;
     return;
   }
-  notes_.push_back(std::string(what) + ": no static transform chain from '" + body_frame_ +
-                   "' to '" + frame + "'; using the configured extrinsics");
+  notes_.push_back(what + ": no static transform chain from '" + body_frame_ + "' to '" + frame +
+                   "'; using the configured extrinsics");
 }
 
 // The rig as the bag reader builds it: topics first, the configuration for the rest.
 void NodeCore::start() {
   if (body_frame_.empty()) body_frame_ = "base_link";
   rig_ = options_.config.rig.toRig();
-  if (const auto& c = cameras_[index(Sensor::kDepth)]) rig_.depth = *c;
-  if (const auto& c = cameras_[index(Sensor::kColor)]) rig_.color = *c;
-  resolveExtrinsics(frames_[index(Sensor::kLidar)], rig_.body_to_lidar, "LiDAR");
-  if (options_.mode != Mode::kLidar)
-    resolveExtrinsics(frames_[index(Sensor::kDepth)], rig_.body_to_depth, "depth camera");
-  if (options_.mode != Mode::kLidar && (color_seen_ || !options_.det2d.empty()))
-    resolveExtrinsics(frames_[index(Sensor::kColor)], rig_.body_to_color, "color camera");
+  resolveExtrinsics(lidar_frame_, rig_.body_to_lidar, "LiDAR");
+  std::vector<std::array<int, 2>> color_sizes;
+  for (std::size_t i = 0; i < rig_.cameras.size(); ++i) {
+    CameraRig& rig = rig_.cameras[i];
+    const CameraFacts& seen = cameras_[i];
+    if (seen.depth) rig.depth = *seen.depth;
+    if (seen.color) rig.color = *seen.color;
+    color_sizes.push_back({rig.color.width, rig.color.height});
+    if (options_.mode == Mode::kLidar) continue;
+    resolveExtrinsics(seen.depth_frame, rig.body_to_depth, rig.name + " depth camera");
+    if (color_seen_ || !options_.det2d.empty())
+      resolveExtrinsics(seen.color_frame, rig.body_to_color, rig.name + " color camera");
+  }
   Config config = options_.config;
-  config.rig = RigConfig::fromRig(rig_);
+  config.rig.update(rig_);
 
   std::unique_ptr<Detector2D> color;
-  if (!options_.det2d.empty()) {
-    Det2dReadResult read = readDet2d(options_.det2d, rig_.color.width, rig_.color.height);
+  if (!options_.det2d.empty() && !color_sizes.empty()) {
+    Det2dReadResult read = readDet2d(options_.det2d, color_sizes);
     det2d_ = std::move(read.frames);
     for (std::string& w : read.warnings) notes_.push_back(std::move(w));
   } else if (options_.mode != Mode::kLidar && color_seen_) {

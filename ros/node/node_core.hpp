@@ -4,7 +4,9 @@
 // header-stamp order, merges replayed 2D boxes (det2d.jsonl) in stamp order and feeds one
 // Pipeline. Time is the messages' stamps only (no wall clock, no timers), so the same
 // messages in the same order give the same output as `lvdot run` on their bag.
+#include <array>
 #include <memory>
+#include <optional>
 #include <string>
 #include <vector>
 
@@ -31,9 +33,10 @@ class NodeCore {
   explicit NodeCore(NodeOptions options);
 
   // Rig facts; the first of each counts. They are used when the pipeline starts (when the
-  // first message leaves the reorder buffer); later ones are ignored.
-  void setFrame(Sensor sensor, const std::string& frame);
-  void setCamera(Sensor sensor, const PinholeCamera& camera);
+  // first message leaves the reorder buffer); later ones are ignored. `camera` is the index
+  // in the configuration's camera list (ignored for the LiDAR; out of range: ignored).
+  void setFrame(Sensor sensor, const std::string& frame, int camera = 0);
+  void setCamera(Sensor sensor, const PinholeCamera& intrinsics, int camera = 0);
   void setBodyFrame(const std::string& frame);
   void addStatic(const msg::TFMessage& message);  // ConversionError as StaticTransforms::add
   void addStatic(const std::string& parent, const std::string& child, const Pose& pose);
@@ -56,11 +59,17 @@ class NodeCore {
   void start();
   void feed(const SensorMessage& message, std::vector<ObstacleFrame>& out);
   void process(const SensorMessage& message, std::vector<ObstacleFrame>& out);
-  void resolveExtrinsics(const std::string& frame, Pose& pose, const char* what);
+  void resolveExtrinsics(const std::string& frame, Pose& pose, const std::string& what);
+
+  struct CameraFacts {  // what the topics told of one camera
+    std::string depth_frame, color_frame;
+    std::optional<PinholeCamera> depth, color;
+  };
+  CameraFacts* facts(int camera);
 
   NodeOptions options_;
-  std::string frames_[3], body_frame_;
-  std::optional<PinholeCamera> cameras_[3];
+  std::string lidar_frame_, body_frame_;
+  std::vector<CameraFacts> cameras_;  // per configured camera
   StaticTransforms tf_;
   ReorderBuffer buffer_;
   double clock_ = -1e300;  // the newest stamp seen: the buffer's time

@@ -27,12 +27,16 @@ LvdotNode::LvdotNode(ros::NodeHandle& nh, NodeOptions options)
   const ros::TransportHints hints = ros::TransportHints().tcpNoDelay();
   if (mode != Mode::kCamera)
     subs_.push_back(nh.subscribe(t.lidar, kCloudQueue, &LvdotNode::onCloud, this, hints));
-  if (mode != Mode::kLidar) {
-    subs_.push_back(nh.subscribe(t.depth, kImageQueue, &LvdotNode::onDepth, this, hints));
-    subs_.push_back(nh.subscribe(t.depth_info, kInfoQueue, &LvdotNode::onDepthInfo, this, hints));
-    subs_.push_back(nh.subscribe(t.color_info, kInfoQueue, &LvdotNode::onColorInfo, this, hints));
+  const auto& cameras = options_.config.rig.cameras;
+  for (int i = 0; mode != Mode::kLidar && i < static_cast<int>(cameras.size()); ++i) {
+    const CameraTopics& c = cameras[static_cast<std::size_t>(i)].topics;
+    subscribe<msg::Image>(nh, c.depth, kImageQueue, [this, i](const auto& m) { onDepth(m, i); });
+    subscribe<msg::CameraInfo>(nh, c.depth_info, kInfoQueue,
+                               [this, i](const auto& m) { onDepthInfo(m, i); });
+    subscribe<msg::CameraInfo>(nh, c.color_info, kInfoQueue,
+                               [this, i](const auto& m) { onColorInfo(m, i); });
     if (options_.det2d.empty())  // replayed boxes replace the color detector
-      subs_.push_back(nh.subscribe(t.color, kImageQueue, &LvdotNode::onColor, this, hints));
+      subscribe<msg::Image>(nh, c.color, kImageQueue, [this, i](const auto& m) { onColor(m, i); });
   }
   subs_.push_back(nh.subscribe(t.odom, kOdomQueue, &LvdotNode::onOdom, this, hints));
   subs_.push_back(nh.subscribe(t.pose, kOdomQueue, &LvdotNode::onPose, this, hints));
@@ -41,9 +45,17 @@ LvdotNode::LvdotNode(ros::NodeHandle& nh, NodeOptions options)
   markers_pub_ = nh.advertise<msg::MarkerArray>("/lvdot/markers", 10);
   debug_pub_ = nh.advertise<msg::MarkerArray>("/lvdot/debug_markers", 10);
   query_srv_ = nh.advertiseService("/lvdot/get_dynamic_obstacles", &LvdotNode::onQuery, this);
-  ROS_INFO("lvdot_node: mode %s, lidar %s, depth %s, odom %s%s%s", toString(mode).c_str(),
-           t.lidar.c_str(), t.depth.c_str(), t.odom.c_str(),
+  ROS_INFO("lvdot_node: mode %s, lidar %s, %zu camera(s), odom %s%s%s", toString(mode).c_str(),
+           t.lidar.c_str(), cameras.size(), t.odom.c_str(),
            options_.det2d.empty() ? "" : ", 2D boxes from ", options_.det2d.c_str());
+}
+
+template <typename M, typename F>
+void LvdotNode::subscribe(ros::NodeHandle& nh, const std::string& topic, std::uint32_t queue,
+                          F&& callback) {
+  const boost::function<void(const boost::shared_ptr<const M>&)> f = std::forward<F>(callback);
+  subs_.push_back(
+      nh.subscribe<M>(topic, queue, f, ros::VoidConstPtr(), ros::TransportHints().tcpNoDelay()));
 }
 
 template <typename Convert>
@@ -70,34 +82,45 @@ void LvdotNode::onCloud(const boost::shared_ptr<const msg::PointCloud2>& m) {
   handle("lidar", [&] { return SensorMessage(toLidarScan(*m, options_.config.topics.lidar)); });
 }
 
-void LvdotNode::onDepth(const boost::shared_ptr<const msg::Image>& m) {
-  core_.setFrame(Sensor::kDepth, toStd(m->header.frame_id));
-  handle("depth", [&] { return SensorMessage(toDepthFrame(*m, options_.config.topics.depth)); });
+const CameraTopics& LvdotNode::topicsOf(int camera) const {
+  return options_.config.rig.cameras[static_cast<std::size_t>(camera)].topics;
 }
 
-void LvdotNode::onColor(const boost::shared_ptr<const msg::Image>& m) {
-  core_.setFrame(Sensor::kColor, toStd(m->header.frame_id));
-  handle("color", [&] { return SensorMessage(toColorImage(*m, options_.config.topics.color)); });
+void LvdotNode::onDepth(const boost::shared_ptr<const msg::Image>& m, int camera) {
+  core_.setFrame(Sensor::kDepth, toStd(m->header.frame_id), camera);
+  handle("depth", [&] {
+    DepthFrame frame = toDepthFrame(*m, topicsOf(camera).depth);
+    frame.camera = camera;
+    return SensorMessage(std::move(frame));
+  });
 }
 
-void LvdotNode::onDepthInfo(const boost::shared_ptr<const msg::CameraInfo>& m) {
+void LvdotNode::onColor(const boost::shared_ptr<const msg::Image>& m, int camera) {
+  core_.setFrame(Sensor::kColor, toStd(m->header.frame_id), camera);
+  handle("color", [&] {
+    ColorImage image = toColorImage(*m, topicsOf(camera).color);
+    image.camera = camera;
+    return SensorMessage(std::move(image));
+  });
+}
+
+void LvdotNode::onInfo(Sensor sensor, const msg::CameraInfo& m, const std::string& topic,
+                       int camera) {
   if (core_.started()) return;  // the rig is fixed once the pipeline runs
   try {
-    core_.setFrame(Sensor::kDepth, toStd(m->header.frame_id));
-    core_.setCamera(Sensor::kDepth, toCamera(*m, options_.config.topics.depth_info));
+    core_.setFrame(sensor, toStd(m.header.frame_id), camera);
+    core_.setCamera(sensor, toCamera(m, topic), camera);
   } catch (const ConversionError& e) {
     ROS_WARN_ONCE("lvdot_node: %s; using the configured intrinsics", e.what());
   }
 }
 
-void LvdotNode::onColorInfo(const boost::shared_ptr<const msg::CameraInfo>& m) {
-  if (core_.started()) return;
-  try {
-    core_.setFrame(Sensor::kColor, toStd(m->header.frame_id));
-    core_.setCamera(Sensor::kColor, toCamera(*m, options_.config.topics.color_info));
-  } catch (const ConversionError& e) {
-    ROS_WARN_ONCE("lvdot_node: %s; using the configured intrinsics", e.what());
-  }
+void LvdotNode::onDepthInfo(const boost::shared_ptr<const msg::CameraInfo>& m, int camera) {
+  onInfo(Sensor::kDepth, *m, topicsOf(camera).depth_info, camera);
+}
+
+void LvdotNode::onColorInfo(const boost::shared_ptr<const msg::CameraInfo>& m, int camera) {
+  onInfo(Sensor::kColor, *m, topicsOf(camera).color_info, camera);
 }
 
 void LvdotNode::onOdom(const boost::shared_ptr<const msg::Odometry>& m) {

@@ -26,15 +26,20 @@ class LvdotNode {
 
  private:
   void onCloud(const boost::shared_ptr<const msg::PointCloud2>& m);
-  void onDepth(const boost::shared_ptr<const msg::Image>& m);
-  void onColor(const boost::shared_ptr<const msg::Image>& m);
-  void onDepthInfo(const boost::shared_ptr<const msg::CameraInfo>& m);
-  void onColorInfo(const boost::shared_ptr<const msg::CameraInfo>& m);
+  // Camera messages carry the index of their camera in the configuration's list.
+  void onDepth(const boost::shared_ptr<const msg::Image>& m, int camera);
+  void onColor(const boost::shared_ptr<const msg::Image>& m, int camera);
+  void onDepthInfo(const boost::shared_ptr<const msg::CameraInfo>& m, int camera);
+  void onColorInfo(const boost::shared_ptr<const msg::CameraInfo>& m, int camera);
+  void onInfo(Sensor sensor, const msg::CameraInfo& m, const std::string& topic, int camera);
+  const CameraTopics& topicsOf(int camera) const;
   void onOdom(const boost::shared_ptr<const msg::Odometry>& m);
   void onPose(const boost::shared_ptr<const msg::PoseStamped>& m);
   void onStatic(const boost::shared_ptr<const msg::TFMessage>& m);
   bool onQuery(msg::GetDynamicObstaclesRequest& req, msg::GetDynamicObstaclesResponse& res);
 
+  template <typename M, typename F>
+  void subscribe(ros::NodeHandle& nh, const std::string& topic, std::uint32_t queue, F&& callback);
   // Converts (may throw ConversionError), pushes, publishes and times one message.
   template <typename Convert>
   void handle(const char* topic, Convert&& convert);

@@ -43,7 +43,11 @@ struct BagReader::Impl {
   std::vector<TopicInfo> topics;
   detail::TopicPlan plan;
   detail::BagRig rig;
-  std::map<std::string, Role> roles;
+  struct Stream {
+    Role role;
+    int camera = 0;
+  };
+  std::map<std::string, Stream> roles;
   std::map<std::string, TopicCounts> counts;
   ReorderBuffer buffer;
   double begin = 0.0, end = 0.0, now = 0.0;
@@ -54,24 +58,30 @@ struct BagReader::Impl {
       : path(p), options(std::move(o)), buffer(options.reorder_window) {}
 
   void accept(const detail::RawMessage& raw);
-  SensorMessage convert(Role role, const detail::RawMessage& raw) const;
+  SensorMessage convert(Stream stream, const detail::RawMessage& raw) const;
 };
 
-SensorMessage BagReader::Impl::convert(Role role, const detail::RawMessage& raw) const {
+SensorMessage BagReader::Impl::convert(Stream stream, const detail::RawMessage& raw) const {
   const std::string& topic = raw.connection->topic;
   const auto check = [&](bool same) {
     if (!same) throw ConversionError("message on " + topic + " has another definition (md5)");
   };
-  switch (role) {
+  switch (stream.role) {
     case Role::kLidar:
       check(sameDefinition<msg::PointCloud2>(raw));
       return toLidarScan(detail::decode<msg::PointCloud2>(raw), topic);
-    case Role::kDepth:
+    case Role::kDepth: {
       check(sameDefinition<msg::Image>(raw));
-      return toDepthFrame(detail::decode<msg::Image>(raw), topic, options.depth_scale);
-    case Role::kColor:
+      DepthFrame frame = toDepthFrame(detail::decode<msg::Image>(raw), topic, options.depth_scale);
+      frame.camera = stream.camera;
+      return frame;
+    }
+    case Role::kColor: {
       check(sameDefinition<msg::Image>(raw));
-      return toColorImage(detail::decode<msg::Image>(raw), topic);
+      ColorImage image = toColorImage(detail::decode<msg::Image>(raw), topic);
+      image.camera = stream.camera;
+      return image;
+    }
     case Role::kOdometry:
       check(sameDefinition<msg::Odometry>(raw));
       return toOdometry(detail::decode<msg::Odometry>(raw), topic);
@@ -109,11 +119,13 @@ BagReader::BagReader(const std::string& path, BagReaderOptions options)
   s.topics = s.source->summary().topics;
   s.plan = detail::planTopics(*s.source, s.options, path);
   s.rig = detail::readRig(*s.source, s.plan, s.options);
-  const TopicsConfig& t = s.options.topics;
-  if (s.plan.lidar) s.roles[t.lidar] = Role::kLidar;
-  if (s.plan.depth) s.roles[t.depth] = Role::kDepth;
-  if (s.plan.color) s.roles[t.color] = Role::kColor;
-  s.roles[s.plan.odom] = s.plan.odom_is_pose ? Role::kPose : Role::kOdometry;
+  if (s.plan.lidar) s.roles[s.options.topics.lidar] = {Role::kLidar};
+  for (std::size_t i = 0; i < s.plan.cameras.size(); ++i) {
+    const CameraTopics& t = s.options.rig.cameras[i].topics;
+    if (s.plan.cameras[i].depth) s.roles[t.depth] = {Role::kDepth, static_cast<int>(i)};
+    if (s.plan.cameras[i].color) s.roles[t.color] = {Role::kColor, static_cast<int>(i)};
+  }
+  s.roles[s.plan.odom] = {s.plan.odom_is_pose ? Role::kPose : Role::kOdometry};
   std::vector<std::string> streamed;
   for (const auto& [topic, role] : s.roles) {
     streamed.push_back(topic);
@@ -177,10 +189,18 @@ bool BagReader::hasLidar() const {
   return impl_->plan.lidar;
 }
 bool BagReader::hasDepth() const {
-  return impl_->plan.depth;
+  const auto& c = impl_->plan.cameras;
+  return std::any_of(c.begin(), c.end(), [](const detail::CameraPlan& p) { return p.depth; });
 }
 bool BagReader::hasColor() const {
-  return impl_->plan.color;
+  const auto& c = impl_->plan.cameras;
+  return std::any_of(c.begin(), c.end(), [](const detail::CameraPlan& p) { return p.color; });
+}
+bool BagReader::hasDepth(std::size_t camera) const {
+  return camera < impl_->plan.cameras.size() && impl_->plan.cameras[camera].depth;
+}
+bool BagReader::hasColor(std::size_t camera) const {
+  return camera < impl_->plan.cameras.size() && impl_->plan.cameras[camera].color;
 }
 const std::string& BagReader::odometryTopic() const {
   return impl_->plan.odom;

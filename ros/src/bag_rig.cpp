@@ -98,6 +98,25 @@ void extrinsics(const StaticTransforms& tf, const std::string& body, const std::
 
 }  // namespace
 
+// Intrinsics and frames of camera `i`; its extrinsics come once /tf_static is read.
+void readCameraStreams(BagSource& source, const TopicPlan& plan, const BagReaderOptions& o,
+                       std::size_t i, BagRig& out) {
+  const CameraTopics& t = o.rig.cameras[i].topics;
+  const CameraPlan& p = plan.cameras[i];
+  CameraRig& rig = out.rig.cameras[i];
+  CameraSources& from = out.sources.cameras[i];
+  const CameraFrames given = i < o.frames.cameras.size() ? o.frames.cameras[i] : CameraFrames{};
+  CameraFrames& frames = out.frames.cameras[i];
+  const CameraRead depth = readCamera(source, p.depth_info, t.depth_info, p.depth, t.depth, out);
+  if (depth.camera) rig.depth = *depth.camera;
+  from.depth_intrinsics = depth.camera.has_value();
+  frames.depth = pick(given.depth, depth.frame);
+  const CameraRead color = readCamera(source, p.color_info, t.color_info, p.color, t.color, out);
+  if (color.camera) rig.color = *color.camera;
+  from.color_intrinsics = color.camera.has_value();
+  frames.color = pick(given.color, color.frame);
+}
+
 BagRig readRig(BagSource& source, const TopicPlan& plan, const BagReaderOptions& o) {
   BagRig out;
   out.rig = o.rig.toRig();
@@ -107,24 +126,22 @@ BagRig readRig(BagSource& source, const TopicPlan& plan, const BagReaderOptions&
     if (auto cloud = firstMessage<msg::PointCloud2>(source, o.topics.lidar, out))
       lidar_frame = toStd(cloud->header.frame_id);
   out.frames.lidar = pick(o.frames.lidar, lidar_frame);
-  const CameraRead depth =
-      readCamera(source, plan.depth_info, o.topics.depth_info, plan.depth, o.topics.depth, out);
-  if (depth.camera) out.rig.depth = *depth.camera;
-  out.sources.depth_intrinsics = depth.camera.has_value();
-  out.frames.depth = pick(o.frames.depth, depth.frame);
-  const CameraRead color =
-      readCamera(source, plan.color_info, o.topics.color_info, plan.color, o.topics.color, out);
-  if (color.camera) out.rig.color = *color.camera;
-  out.sources.color_intrinsics = color.camera.has_value();
-  out.frames.color = pick(o.frames.color, color.frame);
+  const std::size_t cameras = out.rig.cameras.size();
+  out.sources.cameras.resize(cameras);
+  out.frames.cameras.resize(cameras);
+  for (std::size_t i = 0; i < cameras; ++i) readCameraStreams(source, plan, o, i, out);
   const StaticTransforms tf = readStatic(source, plan, o.tf_static, out);
   const std::string& body = out.frames.body;
   extrinsics(tf, body, out.frames.lidar, o.tf_static, out.rig.body_to_lidar,
              out.sources.lidar_extrinsics, out);
-  extrinsics(tf, body, out.frames.depth, o.tf_static, out.rig.body_to_depth,
-             out.sources.depth_extrinsics, out);
-  extrinsics(tf, body, out.frames.color, o.tf_static, out.rig.body_to_color,
-             out.sources.color_extrinsics, out);
+  for (std::size_t i = 0; i < cameras; ++i) {
+    CameraRig& rig = out.rig.cameras[i];
+    CameraSources& from = out.sources.cameras[i];
+    extrinsics(tf, body, out.frames.cameras[i].depth, o.tf_static, rig.body_to_depth,
+               from.depth_extrinsics, out);
+    extrinsics(tf, body, out.frames.cameras[i].color, o.tf_static, rig.body_to_color,
+               from.color_extrinsics, out);
+  }
   return out;
 }
 

@@ -9,9 +9,15 @@
 
 namespace lvdot::ros1::detail {
 
+struct CameraPlan {
+  bool depth = false, color = false;  // streamed
+  bool depth_info = false, color_info = false;
+};
+
 struct TopicPlan {
-  bool lidar = false, depth = false, color = false;  // streamed
-  bool depth_info = false, color_info = false, tf_static = false;
+  bool lidar = false;               // streamed
+  std::vector<CameraPlan> cameras;  // per camera of the configured rig
+  bool tf_static = false;
   std::string odom;           // the odometry topic streamed
   bool odom_is_pose = false;  // geometry_msgs/PoseStamped rather than nav_msgs/Odometry
 };

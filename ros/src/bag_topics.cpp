@@ -76,10 +76,16 @@ TopicPlan planTopics(const BagSource& source, const BagReaderOptions& options,
     return false;
   };
   plan.lidar = use(options.lidar, "LiDAR", t.lidar, msg::PointCloud2{});
-  plan.depth = use(options.depth, "depth", t.depth, msg::Image{});
-  plan.color = use(options.color, "color", t.color, msg::Image{});
-  plan.depth_info = check.present<msg::CameraInfo>(t.depth_info);
-  plan.color_info = check.present<msg::CameraInfo>(t.color_info);
+  for (const CameraConfig& camera : options.rig.cameras) {
+    const CameraTopics& c = camera.topics;
+    const std::string name = "camera '" + camera.name + "' ";
+    CameraPlan p;
+    p.depth = use(options.depth, name + "depth", c.depth, msg::Image{});
+    p.color = use(options.color, name + "color", c.color, msg::Image{});
+    p.depth_info = check.present<msg::CameraInfo>(c.depth_info);
+    p.color_info = check.present<msg::CameraInfo>(c.color_info);
+    plan.cameras.push_back(p);
+  }
   plan.tf_static = check.present<msg::TFMessage>(options.tf_static);
   if (check.present<msg::Odometry>(t.odom)) {
     plan.odom = t.odom;

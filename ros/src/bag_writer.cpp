@@ -33,12 +33,20 @@ boost::shared_ptr<ros::M_string> latched() {
 }  // namespace
 
 BagWriter::BagWriter(const std::string& path, const SensorRig& rig, TopicsConfig topics,
-                     FrameIds frames)
+                     FrameIds frames, std::vector<CameraTopics> camera_topics)
     : bag_(std::make_unique<Bag>()),
       path_(path),
       rig_(rig),
       topics_(std::move(topics)),
-      frames_(std::move(frames)) {
+      frames_(std::move(frames)),
+      camera_topics_(std::move(camera_topics)) {
+  if (camera_topics_.size() < rig_.cameras.size())
+    throw BagError("bag '" + path + "': topics for " + std::to_string(camera_topics_.size()) +
+                   " camera(s), but the rig has " + std::to_string(rig_.cameras.size()));
+  std::vector<CameraFrames> camera_frames;
+  for (std::size_t i = 0; i < rig_.cameras.size(); ++i)
+    camera_frames.push_back(frames_.camera(i, rig_.cameras[i].name));
+  frames_.cameras = std::move(camera_frames);
   try {
     bag_->bag.open(path, rosbag::bagmode::Write);
   } catch (const std::exception& e) {
@@ -91,11 +99,14 @@ bool BagWriter::write(const SensorMessage& message) {
     } else if (const auto* scan = std::get_if<LidarScan>(&message)) {
       put(topics_.lidar, toPointCloud2(*scan, frames_.lidar));
     } else if (const auto* depth = std::get_if<DepthFrame>(&message)) {
-      put(topics_.depth, toDepthImage(*depth, frames_.depth));
-      put(topics_.depth_info, toCameraInfo(rig_.depth, depth->stamp, frames_.depth));
+      const std::size_t i = cameraIndex(depth->camera);
+      const std::string& frame = frames_.cameras[i].depth;
+      put(camera_topics_[i].depth, toDepthImage(*depth, frame));
+      put(camera_topics_[i].depth_info, toCameraInfo(rig_.cameras[i].depth, depth->stamp, frame));
     } else if (const auto* color = std::get_if<ColorImage>(&message)) {
-      put(topics_.color, toColorMessage(*color, frames_.color));
-      writeColorInfo(color->stamp);
+      const std::size_t i = cameraIndex(color->camera);
+      put(camera_topics_[i].color, toColorMessage(*color, frames_.cameras[i].color));
+      writeColorInfo(color->stamp, color->camera);
     }
   } catch (const ConversionError& e) {
     throw BagError("bag '" + path_ + "': " + e.what());
@@ -103,10 +114,19 @@ bool BagWriter::write(const SensorMessage& message) {
   return true;
 }
 
-void BagWriter::writeColorInfo(double stamp) {
+std::size_t BagWriter::cameraIndex(int camera) const {
+  if (camera < 0 || static_cast<std::size_t>(camera) >= rig_.cameras.size())
+    throw BagError("bag '" + path_ + "': a message of camera " + std::to_string(camera) +
+                   ", but the rig has " + std::to_string(rig_.cameras.size()) + " camera(s)");
+  return static_cast<std::size_t>(camera);
+}
+
+void BagWriter::writeColorInfo(double stamp, int camera) {
+  const std::size_t i = cameraIndex(camera);
   try {
     start(stamp);
-    put(topics_.color_info, toCameraInfo(rig_.color, stamp, frames_.color));
+    put(camera_topics_[i].color_info,
+        toCameraInfo(rig_.cameras[i].color, stamp, frames_.cameras[i].color));
   } catch (const ConversionError& e) {
     throw BagError("bag '" + path_ + "': " + e.what());
   }

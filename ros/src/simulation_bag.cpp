@@ -5,12 +5,13 @@ namespace lvdot::ros1 {
 
 SimulationBagSummary writeSimulationBag(
     const std::string& path, sim::Simulator& simulator, const TopicsConfig& topics,
-    const FrameIds& frames, const std::function<void(const Detections2D&)>& on_detections) {
+    const FrameIds& frames, const std::function<void(const Detections2D&)>& on_detections,
+    const std::vector<CameraTopics>& camera_topics) {
   SimulationBagSummary summary;
-  BagWriter writer(path, simulator.rig(), topics, frames);
+  BagWriter writer(path, simulator.rig(), topics, frames, camera_topics);
   while (const auto message = simulator.next()) {
     if (const auto* det = std::get_if<Detections2D>(&*message)) {
-      writer.writeColorInfo(det->stamp);
+      writer.writeColorInfo(det->stamp, det->camera);
       if (on_detections) on_detections(*det);
       ++summary.detections;
       continue;

@@ -80,12 +80,16 @@ msg::TFMessage rigTransforms(const SensorRig& rig, const FrameIds& frames, doubl
   const ros::Time t = toRosTime(stamp, "tf_static stamp");
   msg::TFMessage out;
   out.transforms.push_back(toTransform(rig.body_to_lidar, t, frames.body, frames.lidar));
-  out.transforms.push_back(toTransform(rig.body_to_depth, t, frames.body, frames.depth));
-  if (frames.color != frames.depth) {
-    out.transforms.push_back(toTransform(rig.body_to_color, t, frames.body, frames.color));
-  } else if (!rig.body_to_color.isApprox(rig.body_to_depth, 1e-12)) {
-    throw ConversionError("depth and color share the frame '" + frames.color +
-                          "' but have different extrinsics");
+  for (std::size_t i = 0; i < rig.cameras.size(); ++i) {
+    const CameraRig& c = rig.cameras[i];
+    const CameraFrames f = frames.camera(i, c.name);
+    out.transforms.push_back(toTransform(c.body_to_depth, t, frames.body, f.depth));
+    if (f.color != f.depth) {
+      out.transforms.push_back(toTransform(c.body_to_color, t, frames.body, f.color));
+    } else if (!c.body_to_color.isApprox(c.body_to_depth, 1e-12)) {
+      throw ConversionError("depth and color of camera '" + c.name + "' share the frame '" +
+                            f.color + "' but have different extrinsics");
+    }
   }
   return out;
 }

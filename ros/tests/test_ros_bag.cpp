@@ -103,9 +103,9 @@ TEST(RosBag, RigAndFramesComeFromTheBag) {
   // A rig unlike the configuration's defaults, so nothing can come from the fallback.
   SensorRig rig = sim::defaultRig();
   rig.body_to_lidar = makePose(0.05, -0.02, 0.3, 0.1);
-  rig.body_to_color.translation().y() = -0.035;
-  rig.depth = PinholeCamera{390.5, 391.25, 321.0, 238.5, 640, 480};
-  rig.color = PinholeCamera{610.0, 611.0, 330.0, 250.0, 1280, 720};
+  rig.cameras[0].body_to_color.translation().y() = -0.035;
+  rig.cameras[0].depth = PinholeCamera{390.5, 391.25, 321.0, 238.5, 640, 480};
+  rig.cameras[0].color = PinholeCamera{610.0, 611.0, 330.0, 250.0, 1280, 720};
   FrameIds frames;
   frames.body = "body";
   frames.lidar = "mid360";
@@ -123,16 +123,19 @@ TEST(RosBag, RigAndFramesComeFromTheBag) {
   EXPECT_EQ(reader.frames().body, "body");  // the odometry's child frame
   EXPECT_EQ(reader.frames().world, "map");
   EXPECT_EQ(reader.frames().lidar, "mid360");
-  EXPECT_EQ(reader.frames().depth, "camera_depth_optical_frame");
-  EXPECT_EQ(reader.frames().color, "camera_color_optical_frame");
+  EXPECT_EQ(reader.frames().cameras[0].depth, "camera_depth_optical_frame");
+  EXPECT_EQ(reader.frames().cameras[0].color, "camera_color_optical_frame");
   const RigSources& from = reader.rigSources();
-  EXPECT_TRUE(from.lidar_extrinsics && from.depth_extrinsics && from.color_extrinsics);
-  EXPECT_TRUE(from.depth_intrinsics && from.color_intrinsics);
+  ASSERT_EQ(from.cameras.size(), 1u);
+  const CameraSources& cam = from.cameras[0];
+  EXPECT_TRUE(from.lidar_extrinsics && cam.depth_extrinsics && cam.color_extrinsics);
+  EXPECT_TRUE(cam.depth_intrinsics && cam.color_intrinsics);
   const SensorRig& got = reader.rig();
   EXPECT_TRUE(got.body_to_lidar.isApprox(rig.body_to_lidar, 1e-12));
-  EXPECT_TRUE(got.body_to_depth.isApprox(rig.body_to_depth, 1e-12));
-  EXPECT_TRUE(got.body_to_color.isApprox(rig.body_to_color, 1e-12));
-  for (const auto& [a, b] : {std::pair(got.depth, rig.depth), std::pair(got.color, rig.color)}) {
+  EXPECT_TRUE(got.cameras[0].body_to_depth.isApprox(rig.cameras[0].body_to_depth, 1e-12));
+  EXPECT_TRUE(got.cameras[0].body_to_color.isApprox(rig.cameras[0].body_to_color, 1e-12));
+  for (const auto& [a, b] : {std::pair(got.cameras[0].depth, rig.cameras[0].depth),
+                             std::pair(got.cameras[0].color, rig.cameras[0].color)}) {
     EXPECT_EQ(a.fx, b.fx);
     EXPECT_EQ(a.fy, b.fy);
     EXPECT_EQ(a.cx, b.cx);

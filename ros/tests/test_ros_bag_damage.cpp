@@ -104,7 +104,7 @@ TEST(RosBagDamage, UnindexedBagIsReadInFullByScanning) {
   EXPECT_FALSE(reader.indexed());
   EXPECT_EQ(reader.damage(), "");
   EXPECT_TRUE(reader.rigSources().lidar_extrinsics);  // tf_static found by the scan
-  EXPECT_TRUE(reader.rigSources().depth_intrinsics);
+  EXPECT_TRUE(reader.rigSources().cameras.at(0).depth_intrinsics);
   const Stamps got = readAll(reader);  // no BagError: the records end cleanly
   for (int s = 0; s < 4; ++s) EXPECT_EQ(got.of[s], full.stamps.of[s]) << s;
   EXPECT_EQ(reader.counts().at("/livox/lidar").read, 20);

@@ -85,11 +85,12 @@ TEST(RosTf, BadTransformsAreRejectedByName) {
 
 TEST(RosTf, RigRoundTripsThroughATFMessage) {
   SensorRig rig;
+  rig.cameras.emplace_back();
   rig.body_to_lidar = makePose(0.0, 0.0, 0.1, 0.3);
-  rig.body_to_depth.linear() = bodyToOpticalRotation();
-  rig.body_to_depth.translation() = Eigen::Vector3d(0.1, 0.02, 0.0);
-  rig.body_to_color = rig.body_to_depth;
-  rig.body_to_color.translation().y() = -0.03;
+  rig.cameras[0].body_to_depth.linear() = bodyToOpticalRotation();
+  rig.cameras[0].body_to_depth.translation() = Eigen::Vector3d(0.1, 0.02, 0.0);
+  rig.cameras[0].body_to_color = rig.cameras[0].body_to_depth;
+  rig.cameras[0].body_to_color.translation().y() = -0.03;
   const FrameIds frames;
   const msg::TFMessage m = rigTransforms(rig, frames, 1700000000.0);
   ASSERT_EQ(m.transforms.size(), 3u);
@@ -97,12 +98,14 @@ TEST(RosTf, RigRoundTripsThroughATFMessage) {
   StaticTransforms tf;
   tf.add(m);
   EXPECT_TRUE(tf.lookup("base_link", frames.lidar)->isApprox(rig.body_to_lidar, 1e-12));
-  EXPECT_TRUE(tf.lookup("base_link", frames.depth)->isApprox(rig.body_to_depth, 1e-12));
-  EXPECT_TRUE(tf.lookup("base_link", frames.color)->isApprox(rig.body_to_color, 1e-12));
+  EXPECT_TRUE(tf.lookup("base_link", frames.cameras[0].depth)
+                  ->isApprox(rig.cameras[0].body_to_depth, 1e-12));
+  EXPECT_TRUE(tf.lookup("base_link", frames.cameras[0].color)
+                  ->isApprox(rig.cameras[0].body_to_color, 1e-12));
   // Depth and color may share a frame only when they share the pose.
   FrameIds shared;
-  shared.color = shared.depth;
+  shared.cameras[0].color = shared.cameras[0].depth;
   EXPECT_THROW(rigTransforms(rig, shared, 1.0), ConversionError);
-  rig.body_to_color = rig.body_to_depth;
+  rig.cameras[0].body_to_color = rig.cameras[0].body_to_depth;
   EXPECT_EQ(rigTransforms(rig, shared, 1.0).transforms.size(), 2u);
 }

@@ -1,3 +1,5 @@
+#include <stdexcept>
+
 #include "lvdot/config.hpp"
 #include "lvdot/core/camera.hpp"
 
@@ -24,32 +26,49 @@ Pose toPose(const Eigen::Matrix4d& m) {
 
 }  // namespace
 
+CameraConfig::CameraConfig() {
+  body_to_depth = mountMatrix(bodyToOpticalRotation(), Eigen::Vector3d(0.1, 0.0, 0.0));
+  body_to_color = body_to_depth;
+}
+
+CameraRig CameraConfig::toRig() const {
+  return CameraRig{name, toPose(body_to_depth), camera(depth_intrinsics, depth_size),
+                   toPose(body_to_color), camera(color_intrinsics, color_size)};
+}
+
 RigConfig::RigConfig() {
   body_to_lidar = mountMatrix(Eigen::Matrix3d::Identity(), Eigen::Vector3d(0.0, 0.0, 0.1));
-  body_to_camera_depth = mountMatrix(bodyToOpticalRotation(), Eigen::Vector3d(0.1, 0.0, 0.0));
-  body_to_camera_color = body_to_camera_depth;
 }
 
 SensorRig RigConfig::toRig() const {
   SensorRig rig;
   rig.body_to_lidar = toPose(body_to_lidar);
-  rig.body_to_depth = toPose(body_to_camera_depth);
-  rig.depth = camera(depth_intrinsics, depth_size);
-  rig.body_to_color = toPose(body_to_camera_color);
-  rig.color = camera(color_intrinsics, color_size);
+  for (const CameraConfig& c : cameras) rig.cameras.push_back(c.toRig());
   return rig;
 }
 
-RigConfig RigConfig::fromRig(const SensorRig& rig) {
-  RigConfig c;
-  c.body_to_lidar = rig.body_to_lidar.matrix();
-  c.body_to_camera_depth = rig.body_to_depth.matrix();
-  c.depth_intrinsics = {rig.depth.fx, rig.depth.fy, rig.depth.cx, rig.depth.cy};
-  c.depth_size = {rig.depth.width, rig.depth.height};
-  c.body_to_camera_color = rig.body_to_color.matrix();
-  c.color_intrinsics = {rig.color.fx, rig.color.fy, rig.color.cx, rig.color.cy};
-  c.color_size = {rig.color.width, rig.color.height};
-  return c;
+void RigConfig::update(const SensorRig& rig) {
+  if (rig.cameras.size() != cameras.size())
+    throw std::invalid_argument("rig of " + std::to_string(rig.cameras.size()) +
+                                " cameras for a configuration of " +
+                                std::to_string(cameras.size()));
+  body_to_lidar = rig.body_to_lidar.matrix();
+  for (std::size_t i = 0; i < cameras.size(); ++i) {
+    CameraConfig& c = cameras[i];
+    const CameraRig& r = rig.cameras[i];
+    c.body_to_depth = r.body_to_depth.matrix();
+    c.depth_intrinsics = {r.depth.fx, r.depth.fy, r.depth.cx, r.depth.cy};
+    c.depth_size = {r.depth.width, r.depth.height};
+    c.body_to_color = r.body_to_color.matrix();
+    c.color_intrinsics = {r.color.fx, r.color.fy, r.color.cx, r.color.cy};
+    c.color_size = {r.color.width, r.color.height};
+  }
+}
+
+std::vector<CameraTopics> RigConfig::cameraTopics() const {
+  std::vector<CameraTopics> out;
+  for (const CameraConfig& c : cameras) out.push_back(c.topics);
+  return out;
 }
 
 }  // namespace lvdot

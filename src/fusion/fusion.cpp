@@ -19,17 +19,22 @@ int findRoot(std::vector<int>& parent, int i) {
 
 // Groups of LiDAR and visual boxes connected by 3D IoU above the threshold. A visual box
 // may match several LiDAR boxes (one object broken in two by the LiDAR) and a LiDAR box
-// several visual ones; each connected group is one object. Members: LiDAR indices first
+// several visual ones, and visual boxes match each other (one object seen by two cameras);
+// each connected group is one object. Members: LiDAR indices first
 // (0..nl-1), then visual ones (nl + j); groups ordered by their first member.
 std::vector<std::vector<int>> matchGroups(const FusionInput& in, double threshold) {
   const int nl = static_cast<int>(in.lidar.size());
   const int n = nl + static_cast<int>(in.visual.size());
   std::vector<int> parent(static_cast<std::size_t>(n));
   std::iota(parent.begin(), parent.end(), 0);
-  for (int i = 0; i < nl; ++i) {
-    for (std::size_t j = 0; j < in.visual.size(); ++j) {
-      if (iou(in.lidar[static_cast<std::size_t>(i)].box, in.visual[j].box) <= threshold) continue;
-      const int a = findRoot(parent, i), b = findRoot(parent, nl + static_cast<int>(j));
+  const auto box = [&](int i) -> const Box3& {
+    return i < nl ? in.lidar[static_cast<std::size_t>(i)].box
+                  : in.visual[static_cast<std::size_t>(i - nl)].box;
+  };
+  for (int i = 0; i < n; ++i) {
+    for (int j = std::max(i + 1, nl); j < n; ++j) {  // LiDAR-visual and visual-visual pairs
+      if (iou(box(i), box(j)) <= threshold) continue;
+      const int a = findRoot(parent, i), b = findRoot(parent, j);
       if (a != b) parent[static_cast<std::size_t>(std::max(a, b))] = std::min(a, b);
     }
   }
@@ -69,7 +74,7 @@ Detection mergeGroup(const FusionInput& in, const std::vector<int>& members,
     out.score = first ? d.score : std::max(out.score, d.score);
     first = false;
   }
-  if (config.fused_box == FusedBox::kLidar) out.box = lidar_box;
+  if (config.fused_box == FusedBox::kLidar && !first_lidar) out.box = lidar_box;
   if (config.fused_box == FusedBox::kPoints && !out.points.empty())
     out.box = estimateWholeBox(out.points, in.viewpoint, whole_box);
   return out;
@@ -155,14 +160,15 @@ FusionResult fuse(const FusionInput& in, const FusionConfig& config,
     const bool has_visual = group.back() >= nl;
     if (has_lidar && !has_visual) {
       boxes.push_back(in.lidar[static_cast<std::size_t>(group.front())]);
-    } else if (!has_lidar) {
-      const Detection& v = in.visual[static_cast<std::size_t>(group.front() - nl)];
+    } else if (!has_lidar) {  // seen by one or more cameras only
+      Detection v = group.size() == 1 ? in.visual[static_cast<std::size_t>(group.front() - nl)]
+                                      : mergeGroup(in, group, config, whole_box);
       if (in.have_lidar && !config.keep_unconfirmed_visual && coverage.covers(v.box)) {
-        ++result.stats.dropped_visual;
+        result.stats.dropped_visual += static_cast<int>(group.size());
         continue;
       }
-      ++result.stats.kept_visual;
-      boxes.push_back(v);
+      result.stats.kept_visual += static_cast<int>(group.size());
+      boxes.push_back(std::move(v));
     } else {
       for (const int m : group) result.stats.fused += m >= nl ? 1 : 0;
       boxes.push_back(mergeGroup(in, group, config, whole_box));

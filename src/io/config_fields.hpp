@@ -19,25 +19,32 @@ inline constexpr Range kUnit{0.0, 1.0};
 template <class V>
 void visitTopics(TopicsConfig& c, V& v) {
   v.field("lidar", c.lidar, "sensor_msgs/PointCloud2, x y z float32 in the LiDAR frame");
-  v.field("depth", c.depth, "sensor_msgs/Image, 16UC1 mm or 32FC1 m");
-  v.field("depth_info", c.depth_info, "sensor_msgs/CameraInfo of the depth camera");
-  v.field("color", c.color, "sensor_msgs/Image, rgb8 or bgr8");
-  v.field("color_info", c.color_info, "sensor_msgs/CameraInfo of the color camera");
   v.field("odom", c.odom, "nav_msgs/Odometry: body pose in the world frame");
   v.field("pose", c.pose, "geometry_msgs/PoseStamped, used when there is no odometry");
 }
 
 template <class V>
-void visitRig(RigConfig& c, V& v) {
-  v.field("body_to_lidar", c.body_to_lidar, "row-major 4x4 pose of the LiDAR in the body frame");
-  v.field("body_to_camera_depth", c.body_to_camera_depth,
-          "row-major 4x4 pose of the depth camera's optical frame in the body frame");
+void visitCamera(CameraConfig& c, V& v) {
+  v.field("name", c.name, "unique name of the camera");
+  v.field("depth_topic", c.topics.depth, "sensor_msgs/Image, 16UC1 mm or 32FC1 m");
+  v.field("depth_info_topic", c.topics.depth_info, "sensor_msgs/CameraInfo of the depth stream");
+  v.field("color_topic", c.topics.color, "sensor_msgs/Image, rgb8 or bgr8");
+  v.field("color_info_topic", c.topics.color_info, "sensor_msgs/CameraInfo of the color stream");
+  v.field("body_to_depth", c.body_to_depth,
+          "row-major 4x4 pose of the depth optical frame in the body frame");
   v.field("depth_intrinsics", c.depth_intrinsics, "[fx, fy, cx, cy] pixels", kPositive);
   v.field("depth_size", c.depth_size, "[width, height] pixels", Range{1, 16384});
-  v.field("body_to_camera_color", c.body_to_camera_color,
-          "row-major 4x4 pose of the color camera's optical frame in the body frame");
+  v.field("body_to_color", c.body_to_color,
+          "row-major 4x4 pose of the color optical frame in the body frame");
   v.field("color_intrinsics", c.color_intrinsics, "[fx, fy, cx, cy] pixels", kPositive);
   v.field("color_size", c.color_size, "[width, height] pixels", Range{1, 16384});
+}
+
+template <class V>
+void visitRig(RigConfig& c, V& v) {
+  v.field("body_to_lidar", c.body_to_lidar, "row-major 4x4 pose of the LiDAR in the body frame");
+  v.list("cameras", c.cameras, "RGB-D cameras, the primary first ([] for none)",
+         [&](CameraConfig& camera) { visitCamera(camera, v); });
 }
 
 template <class V>

@@ -53,6 +53,24 @@ std::vector<double> readList(const YAML::Node& n, const std::string& key, std::s
   return out;
 }
 
+// Keys of the one-camera layout, now per camera in rig.cameras.
+std::string movedHint(const std::string& key) {
+  static const std::pair<const char*, const char*> kMoved[] = {
+      {"topics.depth", "depth_topic"},
+      {"topics.depth_info", "depth_info_topic"},
+      {"topics.color", "color_topic"},
+      {"topics.color_info", "color_info_topic"},
+      {"rig.body_to_camera_depth", "body_to_depth"},
+      {"rig.body_to_camera_color", "body_to_color"},
+      {"rig.depth_intrinsics", "depth_intrinsics"},
+      {"rig.depth_size", "depth_size"},
+      {"rig.color_intrinsics", "color_intrinsics"},
+      {"rig.color_size", "color_size"}};
+  for (const auto& [old_key, now] : kMoved)
+    if (key == old_key) return std::string(" (now per camera: rig.cameras[i].") + now + ")";
+  return "";
+}
+
 // Reads fields from a YAML tree over the defaults and rejects keys nobody asked for.
 class Loader {
  public:
@@ -76,12 +94,33 @@ class Loader {
     if (node) read(node, path(name), value, range);
   }
 
+  // A list given replaces the default list; each item starts from T's defaults.
+  template <class T, class F>
+  void list(const std::string& name, std::vector<T>& items, const char* /*doc*/, F&& body) {
+    const YAML::Node node = child(name);
+    if (!node) return;
+    const std::string key = path(name);
+    if (!node.IsSequence()) throw ConfigError(key, "expected a list, got " + describe(node));
+    items.clear();
+    for (std::size_t i = 0; i < node.size(); ++i) {
+      const std::string item_key = key + "[" + std::to_string(i) + "]";
+      if (!node[i].IsMap())
+        throw ConfigError(item_key, "expected a map of keys, got " + describe(node[i]));
+      items.emplace_back();
+      stack_.push_back({node[i], item_key, {}});
+      body(items.back());
+      checkUnknown();
+      stack_.pop_back();
+    }
+  }
+
   void checkUnknown() const {
     const Level& level = stack_.back();
     for (const auto& kv : level.node) {
       const std::string k = kv.first.as<std::string>();
-      if (!level.seen.count(k))
-        throw ConfigError(level.key.empty() ? k : level.key + "." + k, "unknown key");
+      if (level.seen.count(k)) continue;
+      const std::string key = level.key.empty() ? k : level.key + "." + k;
+      throw ConfigError(key, "unknown key" + movedHint(key));
     }
   }
 
@@ -208,9 +247,30 @@ class Dumper {
 
   template <class T>
   void field(const std::string& name, const T& value, const char* doc, Range = {}) {
+    // The first field of a list item carries the item's "- ".
     std::string line = std::string(indent_, ' ') + name + ": " + format(value);
+    if (item_start_) line.replace(static_cast<std::size_t>(indent_) - 2, 2, "- ");
+    item_start_ = false;
     if (line.size() < 44) line.resize(44, ' ');
     out_ << line << " # " << doc << "\n";
+  }
+
+  template <class T, class F>
+  void list(const std::string& name, std::vector<T>& items, const char* doc, F&& body) {
+    const std::string head = std::string(indent_, ' ') + name + ":";
+    if (items.empty()) {
+      out_ << head << " []" << std::string(head.size() + 3 < 44 ? 41 - head.size() : 0, ' ')
+           << " # " << doc << "\n";
+      return;
+    }
+    out_ << head << std::string(head.size() < 44 ? 44 - head.size() : 0, ' ') << " # " << doc
+         << "\n";
+    indent_ += 4;
+    for (T& item : items) {
+      item_start_ = true;
+      body(item);
+    }
+    indent_ -= 4;
   }
 
   std::string str() const { return out_.str(); }
@@ -251,6 +311,7 @@ class Dumper {
 
   std::ostringstream out_;
   int indent_ = 0;
+  bool item_start_ = false;
 };
 
 // Relations between keys that a per-key range cannot express.
@@ -269,6 +330,20 @@ void checkRelations(const Config& c) {
     throw ConfigError("dynamic.person_votes", "must not exceed dynamic.person_window");
   if (c.dynamic.rise_votes > c.dynamic.rise_window)
     throw ConfigError("dynamic.rise_votes", "must not exceed dynamic.rise_window");
+  for (std::size_t i = 0; i < c.rig.cameras.size(); ++i) {
+    const CameraConfig& a = c.rig.cameras[i];
+    for (std::size_t j = 0; j < i; ++j) {
+      const CameraConfig& b = c.rig.cameras[j];
+      const std::string key = "rig.cameras[" + std::to_string(i) + "]";
+      if (a.name == b.name)
+        throw ConfigError(key + ".name",
+                          "'" + a.name + "' names rig.cameras[" + std::to_string(j) + "] already");
+      for (const std::string* topic : {&a.topics.depth, &a.topics.color})
+        if (*topic == b.topics.depth || *topic == b.topics.color)
+          throw ConfigError(
+              key, "topic '" + *topic + "' is rig.cameras[" + std::to_string(j) + "]'s already");
+    }
+  }
   const LidarCoverage& cov = c.fusion.lidar_coverage;
   if (cov.min_elevation_deg >= cov.max_elevation_deg)
     throw ConfigError("fusion.lidar_min_elevation_deg", "must be less than the max elevation");

@@ -4,6 +4,7 @@
 #include <cmath>
 #include <filesystem>
 #include <fstream>
+#include <limits>
 #include <nlohmann/json.hpp>
 #include <stdexcept>
 
@@ -53,8 +54,20 @@ Detection2D parseBox(const json& box, const ImageBounds& image) {
   return d;
 }
 
-Detections2D parseFrame(const json& j, const ImageBounds& image) {
+int cameraOf(const json& j, std::size_t cameras) {
+  if (!j.is_object() || !j.contains("camera")) return 0;
+  const json& c = j["camera"];
+  if (!c.is_number_integer() || c.get<long long>() < 0 ||
+      c.get<long long>() >= static_cast<long long>(cameras))
+    throw std::runtime_error("\"camera\" must be the index of one of the " +
+                             std::to_string(cameras) + " camera(s)");
+  return static_cast<int>(c.get<long long>());
+}
+
+Detections2D parseFrame(const json& j, const std::vector<ImageBounds>& images) {
   Detections2D f;
+  f.camera = cameraOf(j, images.size());
+  const ImageBounds& image = images[static_cast<std::size_t>(f.camera)];
   f.stamp = json_fields::number(j, "stamp");
   const json& boxes = json_fields::array(j, "boxes");
   for (std::size_t i = 0; i < boxes.size(); ++i) {
@@ -71,15 +84,24 @@ Detections2D parseFrame(const json& j, const ImageBounds& image) {
 
 Det2dReadResult readDet2d(const std::string& path, int image_width, int image_height,
                           std::size_t max_warnings) {
-  if (image_width <= 0 || image_height <= 0)
-    throw std::invalid_argument("readDet2d: image size must be positive");
+  return readDet2d(path, {{image_width, image_height}}, max_warnings);
+}
+
+Det2dReadResult readDet2d(const std::string& path, const std::vector<std::array<int, 2>>& sizes,
+                          std::size_t max_warnings) {
+  if (sizes.empty()) throw std::invalid_argument("readDet2d: no camera");
+  std::vector<ImageBounds> images;
+  for (const auto& [w, h] : sizes) {
+    if (w <= 0 || h <= 0) throw std::invalid_argument("readDet2d: image size must be positive");
+    images.push_back({static_cast<double>(w), static_cast<double>(h)});
+  }
   std::error_code ec;
   if (std::filesystem::is_directory(path, ec))
     throw std::runtime_error("cannot read " + path + ": a directory");
   std::ifstream in(path);
   if (!in) throw std::runtime_error("cannot open " + path);
-  const ImageBounds image{static_cast<double>(image_width), static_cast<double>(image_height)};
   Det2dReadResult result;
+  std::vector<double> last_stamp(images.size(), -std::numeric_limits<double>::infinity());
   const auto skip = [&](long line_no, const std::string& why) {
     ++result.skipped;
     if (result.warnings.size() < max_warnings)
@@ -97,15 +119,19 @@ Det2dReadResult readDet2d(const std::string& path, int image_width, int image_he
       continue;
     }
     try {
-      Detections2D frame = parseFrame(j, image);
-      if (!result.frames.empty() && !(frame.stamp > result.frames.back().stamp))
-        throw std::runtime_error("stamp not after the previous frame's");
+      Detections2D frame = parseFrame(j, images);
+      double& last = last_stamp[static_cast<std::size_t>(frame.camera)];
+      if (!(frame.stamp > last)) throw std::runtime_error("stamp not after the previous frame's");
+      last = frame.stamp;
       result.frames.push_back(std::move(frame));
     } catch (const std::runtime_error& e) {
       skip(line_no, e.what());
     }
   }
   if (in.bad()) throw std::runtime_error("cannot read " + path);
+  // Cameras may take turns in any order within the file; the stream is by stamp.
+  std::stable_sort(result.frames.begin(), result.frames.end(),
+                   [](const Detections2D& a, const Detections2D& b) { return a.stamp < b.stamp; });
   return result;
 }
 
@@ -115,7 +141,9 @@ std::string toDet2dLine(const Detections2D& frame) {
   ordered boxes = ordered::array();
   for (const Detection2D& d : frame.boxes)
     boxes.push_back(ordered::array({d.box.x1, d.box.y1, d.box.x2, d.box.y2, d.score, d.label}));
-  const ordered j{{"stamp", frame.stamp}, {"boxes", boxes}};
+  ordered j{{"stamp", frame.stamp}};
+  if (frame.camera != 0) j["camera"] = frame.camera;
+  j["boxes"] = boxes;
   return j.dump(-1, ' ', false, ordered::error_handler_t::replace);
 }
 

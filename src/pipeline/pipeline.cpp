@@ -39,7 +39,32 @@ Pipeline::Pipeline(const Config& config, Mode mode, std::unique_ptr<Detector2D> 
       depth_(config.depth, config.udepth, config.ensemble, config.whole_box),
       color_(std::move(color)),
       tracker_(config.tracker, config.association, config.kalman, config.dynamic),
-      poses_(5.0) {}
+      poses_(5.0),
+      camera_stamps_(rig_.cameras.size()) {
+  if (mode_ != Mode::kLidar && rig_.cameras.empty())
+    throw std::invalid_argument(toString(mode_) + " mode needs a camera, but rig.cameras is empty");
+}
+
+void Pipeline::checkCamera(const SensorMessage& message) const {
+  const auto check = [&](int camera, const char* what) {
+    if (camera < 0 || static_cast<std::size_t>(camera) >= rig_.cameras.size())
+      throw std::invalid_argument(std::string(what) + " of camera " + std::to_string(camera) +
+                                  ", but the rig has " + std::to_string(rig_.cameras.size()) +
+                                  " camera(s)");
+  };
+  if (const auto* depth = std::get_if<DepthFrame>(&message)) check(depth->camera, "depth frame");
+  if (const auto* boxes = std::get_if<Detections2D>(&message)) check(boxes->camera, "2D boxes");
+  if (const auto* image = std::get_if<ColorImage>(&message)) {
+    check(image->camera, "color image");
+    const PinholeCamera& c = rig_.cameras[static_cast<std::size_t>(image->camera)].color;
+    if (image->image.cols != c.width || image->image.rows != c.height)
+      throw std::invalid_argument("color image of " + std::to_string(image->image.cols) + "x" +
+                                  std::to_string(image->image.rows) + " pixels, but camera '" +
+                                  rig_.cameras[static_cast<std::size_t>(image->camera)].name +
+                                  "' has color intrinsics for " + std::to_string(c.width) + "x" +
+                                  std::to_string(c.height));
+  }
+}
 
 std::vector<ObstacleFrame> Pipeline::process(const SensorMessage& message) {
   const double stamp = stampOf(message);
@@ -58,21 +83,18 @@ std::vector<ObstacleFrame> Pipeline::process(const SensorMessage& message) {
   } else if (std::holds_alternative<DepthFrame>(message)) {
     ++counters_.depth_frames;
     wanted = mode_ != Mode::kLidar;
-  } else if (const auto* image = std::get_if<ColorImage>(&message)) {
+  } else if (std::holds_alternative<ColorImage>(message)) {
     ++counters_.color_images;
     if (mode_ != Mode::kLidar && !color_) ++counters_.color_images_undetected;
     wanted = mode_ != Mode::kLidar && color_;
-    if (wanted && (image->image.cols != rig_.color.width || image->image.rows != rig_.color.height))
-      throw std::invalid_argument("color image of " + std::to_string(image->image.cols) + "x" +
-                                  std::to_string(image->image.rows) +
-                                  " pixels, but the color camera's intrinsics are for " +
-                                  std::to_string(rig_.color.width) + "x" +
-                                  std::to_string(rig_.color.height));
   } else {
     ++counters_.boxes_frames;
     wanted = mode_ != Mode::kLidar;
   }
-  if (wanted) waiting_.push_back(message);
+  if (wanted) {
+    checkCamera(message);
+    waiting_.push_back(message);
+  }
   drain(false, out);
   return out;
 }
@@ -120,16 +142,42 @@ void Pipeline::emitCameraTicks(double before, std::vector<ObstacleFrame>& out) {
   }
 }
 
-std::vector<CameraView> Pipeline::viewsNear(double stamp) const {
-  // The 2D frame nearest the tick within the boxes' lifetime (one color camera for now).
-  const BoxesFrame* best = nullptr;
-  for (const BoxesFrame& b : boxes_) {
-    const double gap = std::abs(b.stamp - stamp);
-    if (gap > config_.pipeline.boxes_lifetime) continue;
-    if (!best || gap < std::abs(best->stamp - stamp)) best = &b;
+// Each camera's depth boxes nearest the tick within max_visual_gap (but `skip_camera`'s,
+// whose frame is the tick itself in camera mode).
+std::vector<Detection> Pipeline::visualNear(double stamp, int skip_camera) {
+  std::vector<Detection> out;
+  bool any = false;
+  for (int c = 0; c < static_cast<int>(rig_.cameras.size()); ++c) {
+    if (c == skip_camera) continue;
+    const VisualFrame* best = nullptr;
+    for (const VisualFrame& v : visual_) {
+      const double gap = std::abs(v.stamp - stamp);
+      if (v.camera == c && gap <= config_.pipeline.max_visual_gap &&
+          (!best || gap < std::abs(best->stamp - stamp)))
+        best = &v;
+    }
+    if (!best) continue;
+    any = true;
+    out.insert(out.end(), best->detections.begin(), best->detections.end());
   }
-  if (!best) return {};
-  return {best->view};
+  if (any) ++counters_.ticks_with_visual;
+  return out;
+}
+
+// Each camera's 2D boxes nearest the tick within the boxes' lifetime.
+std::vector<CameraView> Pipeline::viewsNear(double stamp) const {
+  std::vector<CameraView> views;
+  for (int c = 0; c < static_cast<int>(rig_.cameras.size()); ++c) {
+    const BoxesFrame* best = nullptr;
+    for (const BoxesFrame& b : boxes_) {
+      const double gap = std::abs(b.stamp - stamp);
+      if (b.camera == c && gap <= config_.pipeline.boxes_lifetime &&
+          (!best || gap < std::abs(best->stamp - stamp)))
+        best = &b;
+    }
+    if (best) views.push_back(best->view);
+  }
+  return views;
 }
 
 ObstacleFrame Pipeline::fuseAndTrack(Tick tick) {
@@ -142,19 +190,11 @@ ObstacleFrame Pipeline::fuseAndTrack(Tick tick) {
     in.viewpoint = tick.origin;
     if (in.have_lidar) {
       in.lidar = std::move(tick.detections);
-      const VisualFrame* best = nullptr;
-      for (const VisualFrame& v : visual_) {
-        const double gap = std::abs(v.stamp - tick.stamp);
-        if (gap <= config_.pipeline.max_visual_gap &&
-            (!best || gap < std::abs(best->stamp - tick.stamp)))
-          best = &v;
-      }
-      if (best) {
-        in.visual = best->detections;
-        ++counters_.ticks_with_visual;
-      }
-    } else {
+      in.visual = visualNear(tick.stamp, -1);
+    } else {  // the tick is the primary camera's depth frame; the other cameras join it
       in.visual = std::move(tick.detections);
+      std::vector<Detection> others = visualNear(tick.stamp, 0);
+      in.visual.insert(in.visual.end(), others.begin(), others.end());
     }
     in.views = viewsNear(tick.stamp);
     if (!in.views.empty()) ++counters_.ticks_with_boxes;

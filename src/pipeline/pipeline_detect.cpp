@@ -8,7 +8,7 @@ namespace lvdot {
 
 namespace {
 // Bounds on the camera results kept for ticks (far more than sync_window needs at 30 Hz).
-constexpr std::size_t kMaxVisualFrames = 8;
+constexpr std::size_t kMaxVisualFrames = 8;  // per camera
 constexpr std::size_t kMaxBoxesFrames = 16;
 }  // namespace
 
@@ -51,26 +51,30 @@ void Pipeline::detectLidar(const LidarScan& scan) {
 }
 
 void Pipeline::detectDepth(const DepthFrame& depth) {
-  const auto body = poseFor(depth.stamp, last_depth_stamp_, counters_.depth_out_of_order,
+  const auto cam = static_cast<std::size_t>(depth.camera);
+  const auto body = poseFor(depth.stamp, camera_stamps_[cam].depth, counters_.depth_out_of_order,
                             counters_.depth_no_pose);
   if (!body) return;
   ++counters_.depth_processed;
-  const Pose world_from_camera = *body * rig_.body_to_depth;
+  const CameraRig& camera = rig_.cameras[cam];
+  const Pose world_from_camera = *body * camera.body_to_depth;
   VisualDepthResult det;
   {
     ScopedTimer t(timings_, "depth detection");
-    det = depth_.detect(depth, rig_.depth, world_from_camera);
+    det = depth_.detect(depth, camera.depth, world_from_camera);
   }
-  last_.depth = DepthSnapshot{depth.stamp,           depth.depth,           world_from_camera,
-                              std::move(det.dbscan), std::move(det.udepth), det.detections};
-  if (mode_ == Mode::kCamera) {
+  const bool primary = depth.camera == 0;
+  if (primary)
+    last_.depth = DepthSnapshot{depth.stamp,           depth.depth,           world_from_camera,
+                                std::move(det.dbscan), std::move(det.udepth), det.detections};
+  if (mode_ == Mode::kCamera && primary) {
     ticks_.push_back(Tick{depth.stamp, *body, world_from_camera.translation(),
                           std::move(det.detections), std::move(det.cloud)});
     return;
   }
-  visual_.push_back(VisualFrame{depth.stamp, std::move(det.detections)});
-  if (visual_.size() > kMaxVisualFrames) visual_.pop_front();
-  camera_ticks_.push_back(depth.stamp);
+  visual_.push_back(VisualFrame{depth.stamp, depth.camera, std::move(det.detections)});
+  if (visual_.size() > kMaxVisualFrames * rig_.cameras.size()) visual_.pop_front();
+  if (primary) camera_ticks_.push_back(depth.stamp);
 }
 
 void Pipeline::detectColor(const ColorImage& image) {
@@ -80,21 +84,24 @@ void Pipeline::detectColor(const ColorImage& image) {
     boxes = color_->detect(image);
   }
   boxes.stamp = image.stamp;
+  boxes.camera = image.camera;
   addBoxes(boxes);
 }
 
 void Pipeline::addBoxes(const Detections2D& boxes) {
-  const auto body = poseFor(boxes.stamp, last_color_stamp_, counters_.boxes_out_of_order,
+  const auto cam = static_cast<std::size_t>(boxes.camera);
+  const auto body = poseFor(boxes.stamp, camera_stamps_[cam].color, counters_.boxes_out_of_order,
                             counters_.boxes_no_pose);
   if (!body) return;
   ++counters_.boxes_processed;
-  CameraView view{rig_.color, (*body * rig_.body_to_color).inverse(), {}};
+  const CameraRig& camera = rig_.cameras[cam];
+  CameraView view{camera.color, (*body * camera.body_to_color).inverse(), {}};
   for (const Detection2D& b : boxes.boxes) {  // the dynamic classes only (a replay has all)
     const auto& kept = config_.color.classes;
     if (std::find(kept.begin(), kept.end(), b.label) != kept.end()) view.boxes.push_back(b);
   }
-  boxes_.push_back(BoxesFrame{boxes.stamp, std::move(view)});
-  if (boxes_.size() > kMaxBoxesFrames) boxes_.pop_front();
+  boxes_.push_back(BoxesFrame{boxes.stamp, boxes.camera, std::move(view)});
+  if (boxes_.size() > kMaxBoxesFrames * rig_.cameras.size()) boxes_.pop_front();
 }
 
 }  // namespace lvdot

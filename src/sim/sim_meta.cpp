@@ -118,6 +118,17 @@ json options(const SimOptions& o) {
   };
 }
 
+nlohmann::json cameras(const SensorRig& rig) {
+  nlohmann::json out = nlohmann::json::array();
+  for (const CameraRig& c : rig.cameras)
+    out.push_back({{"name", c.name},
+                   {"body_to_depth", matrix(c.body_to_depth)},
+                   {"body_to_color", matrix(c.body_to_color)},
+                   {"depth", camera(c.depth)},
+                   {"color", camera(c.color)}});
+  return out;
+}
+
 }  // namespace
 
 nlohmann::json simulationMeta(const World& world, const SensorRig& rig, const SimOptions& o) {
@@ -133,12 +144,7 @@ nlohmann::json simulationMeta(const World& world, const SensorRig& rig, const Si
       {"actors", actors(world)},
       {"robot", robot(world.robot)},
       {"options", options(o)},
-      {"rig",
-       {{"body_to_lidar", matrix(rig.body_to_lidar)},
-        {"body_to_camera_depth", matrix(rig.body_to_depth)},
-        {"body_to_camera_color", matrix(rig.body_to_color)},
-        {"depth", camera(rig.depth)},
-        {"color", camera(rig.color)}}},
+      {"rig", {{"body_to_lidar", matrix(rig.body_to_lidar)}, {"cameras", cameras(rig)}}},
   };
 }
 

@@ -42,12 +42,15 @@ Simulator::Simulator(World world, SensorRig rig, SimOptions options)
   requireRate(o.lidar.enabled, o.lidar.rate, "lidar");
   requireRate(o.depth.enabled, o.depth.rate, "depth");
   requireRate(o.color.enabled, o.color.rate, "color");
-  if (o.depth.enabled && !rig_.depth.valid())
-    throw std::invalid_argument("simulator: invalid depth camera");
-  if (o.color.enabled && !rig_.color.valid())
-    throw std::invalid_argument("simulator: invalid color camera");
-  const bool enabled[kNumStreams] = {o.odometry.enabled, o.lidar.enabled, o.depth.enabled,
-                                     o.color.enabled};
+  for (const CameraRig& c : rig_.cameras) {
+    if (o.depth.enabled && !c.depth.valid())
+      throw std::invalid_argument("simulator: invalid depth camera '" + c.name + "'");
+    if (o.color.enabled && !c.color.valid())
+      throw std::invalid_argument("simulator: invalid color camera '" + c.name + "'");
+  }
+  const bool cameras = !rig_.cameras.empty();
+  const bool enabled[kNumStreams] = {o.odometry.enabled, o.lidar.enabled,
+                                     o.depth.enabled && cameras, o.color.enabled && cameras};
   const double rates[kNumStreams] = {o.odometry.rate, o.lidar.rate, o.depth.rate, o.color.rate};
   const double offsets[kNumStreams] = {0.0, 0.0, o.depth.stamp_offset, o.color.stamp_offset};
   const std::int64_t end_ns = toNs(o.duration);
@@ -80,9 +83,18 @@ std::int64_t Simulator::frameCount(Stream s) const {
   return schedule_[s].count;
 }
 
-Rng Simulator::rngFor(Stream s, std::int64_t index) const {
+Rng Simulator::rngFor(Stream s, std::int64_t index, int camera) const {
+  // Camera 0 keeps the one-camera streams (and so every earlier figure) unchanged.
+  const std::uint64_t cam = camera == 0 ? 0 : mix(static_cast<std::uint64_t>(camera));
   return Rng(mix(mix(world_.seed) ^
-                 mix((static_cast<std::uint64_t>(s) << 48) ^ static_cast<std::uint64_t>(index))));
+                 mix((static_cast<std::uint64_t>(s) << 48) ^ static_cast<std::uint64_t>(index))) ^
+             cam);
+}
+
+const CameraRig& Simulator::cameraAt(int camera) const {
+  if (camera < 0 || static_cast<std::size_t>(camera) >= rig_.cameras.size())
+    throw std::out_of_range("simulator: no camera " + std::to_string(camera));
+  return rig_.cameras[static_cast<std::size_t>(camera)];
 }
 
 LidarResult Simulator::lidarScan(std::int64_t index) const {
@@ -93,22 +105,27 @@ LidarResult Simulator::lidarScan(std::int64_t index) const {
                        world_.robotPose(t) * rig_.body_to_lidar, index, options_.lidar, rng);
 }
 
-DepthResult Simulator::depthFrame(std::int64_t index) const {
+DepthResult Simulator::depthFrame(std::int64_t index, int camera) const {
+  const CameraRig& c = cameraAt(camera);
   const double t = timeOf(kDepth, index);
   const std::vector<ActorState> actors = world_.actorsAt(t);
-  Rng rng = rngFor(kDepth, index);
-  return renderDepth(world_.sceneOf(actors), static_cast<int>(actors.size()),
-                     world_.robotPose(t) * rig_.body_to_depth, rig_.depth, options_.depth, rng);
+  Rng rng = rngFor(kDepth, index, camera);
+  DepthResult r = renderDepth(world_.sceneOf(actors), static_cast<int>(actors.size()),
+                              world_.robotPose(t) * c.body_to_depth, c.depth, options_.depth, rng);
+  r.frame.camera = camera;
+  return r;
 }
 
-Detections2D Simulator::detections(std::int64_t index) const {
+Detections2D Simulator::detections(std::int64_t index, int camera) const {
+  const CameraRig& c = cameraAt(camera);
   const double t = timeOf(kColor, index);
   const std::vector<ActorState> actors = world_.actorsAt(t);
-  Rng rng = rngFor(kColor, index);
+  Rng rng = rngFor(kColor, index, camera);
   Detections2D d =
-      detectPeople(world_.sceneOf(actors), actors, world_.robotPose(t) * rig_.body_to_color,
-                   rig_.color, options_.color, rng);
+      detectPeople(world_.sceneOf(actors), actors, world_.robotPose(t) * c.body_to_color, c.color,
+                   options_.color, rng);
   d.stamp = stampOf(kColor, index);
+  d.camera = camera;
   return d;
 }
 
@@ -139,13 +156,17 @@ std::int64_t Simulator::nearestDepthFrame(std::int64_t t_ns) const {
   return k;
 }
 
-SensorMessage Simulator::emit(Stream s, std::int64_t index) {
+SensorMessage Simulator::emit(Stream s, std::int64_t index, int camera) {
   if (s == kOdometry) return odometry(index);
-  if (s == kColor) return detections(index);
+  if (s == kColor) return detections(index, camera);
   if (s == kDepth) {
-    DepthResult r = depthFrame(index);
-    depth_pixels_[index] = std::move(r.pixels_per_actor);
-    last_depth_ = index;
+    DepthResult r = depthFrame(index, camera);
+    // An actor is as observable as the camera that sees most of it.
+    std::vector<int>& pixels = depth_pixels_[index];
+    pixels.resize(std::max(pixels.size(), r.pixels_per_actor.size()), 0);
+    for (std::size_t i = 0; i < r.pixels_per_actor.size(); ++i)
+      pixels[i] = std::max(pixels[i], r.pixels_per_actor[i]);
+    if (static_cast<std::size_t>(camera) + 1 == rig_.cameras.size()) last_depth_ = index;
     r.frame.stamp = stampOf(kDepth, index);
     return std::move(r.frame);
   }
@@ -194,7 +215,14 @@ std::optional<SensorMessage> Simulator::next() {
     finalizeTruth(true);
     return std::nullopt;
   }
-  SensorMessage msg = emit(Stream(best), schedule_[best].next++);
+  // Depth and color frames come from every camera in turn, at the same stamp.
+  Schedule& sc = schedule_[best];
+  const bool per_camera = best == kDepth || best == kColor;
+  SensorMessage msg = emit(Stream(best), sc.next, sc.camera);
+  if (!per_camera || static_cast<std::size_t>(++sc.camera) >= rig_.cameras.size()) {
+    sc.camera = 0;
+    ++sc.next;
+  }
   finalizeTruth(false);
   return msg;
 }

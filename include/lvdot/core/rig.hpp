@@ -1,5 +1,8 @@
 #pragma once
 // The robot's sensors: where each sits on the body and the cameras' intrinsics.
+#include <string>
+#include <vector>
+
 #include "lvdot/core/camera.hpp"
 #include "lvdot/core/pose.hpp"
 
@@ -8,12 +11,21 @@ namespace lvdot {
 // Each `body_to_X` is the pose of sensor X in the body frame: it maps points given in the
 // sensor's frame into the body frame (p_body = body_to_X * p_X), as in the reference's
 // parameter file. Camera frames are optical (x right, y down, z forward).
-struct SensorRig {
-  Pose body_to_lidar = Pose::Identity();
+
+// One RGB-D camera (a D435i): a depth stream and a color stream, each with its own mount.
+struct CameraRig {
+  std::string name = "front";
   Pose body_to_depth = Pose::Identity();
   PinholeCamera depth;
   Pose body_to_color = Pose::Identity();
   PinholeCamera color;
+};
+
+struct SensorRig {
+  Pose body_to_lidar = Pose::Identity();
+  // Any number of cameras (none: a LiDAR-only robot). Messages name theirs by index. The
+  // first is the primary camera: its depth frames pace the output between LiDAR scans.
+  std::vector<CameraRig> cameras;
 };
 
 }  // namespace lvdot

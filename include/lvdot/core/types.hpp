@@ -21,12 +21,14 @@ struct LidarScan {
 struct DepthFrame {
   double stamp = 0.0;
   cv::Mat depth;
+  int camera = 0;  // index of the camera in the rig's camera list
 };
 
 // One color image: CV_8UC3 in BGR order (OpenCV's), full resolution of the color camera.
 struct ColorImage {
   double stamp = 0.0;
   cv::Mat image;
+  int camera = 0;  // index of the camera in the rig's camera list
 };
 
 // A 2D detection in the color image.
@@ -40,7 +42,7 @@ struct Detection2D {
 struct Detections2D {
   double stamp = 0.0;
   std::vector<Detection2D> boxes;
-  int camera = 0;  // index of the color camera in the configuration's camera list
+  int camera = 0;  // index of the camera in the rig's camera list
 };
 
 // Which sensors contributed to a 3D detection (bit mask).

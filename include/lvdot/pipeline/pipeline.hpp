@@ -37,9 +37,11 @@ class Pipeline {
   // Detections2D messages from a replay or the simulator are used either way).
   Pipeline(const Config& config, Mode mode, std::unique_ptr<Detector2D> color = nullptr);
 
+  // Throws std::invalid_argument when the mode needs a camera and the rig has none.
   // Feeds one message; messages should come in stamp order. Returns the obstacle frames
-  // completed. Throws std::invalid_argument for a color image whose size differs from the
-  // color camera's intrinsics (and DepthFormatError for such a depth frame).
+  // completed. Throws std::invalid_argument for a camera index the rig does not have or a
+  // color image whose size differs from its camera's intrinsics (and DepthFormatError for
+  // such a depth frame).
   std::vector<ObstacleFrame> process(const SensorMessage& message);
   // Processes whatever still waits (end of input).
   std::vector<ObstacleFrame> flush();
@@ -57,13 +59,18 @@ class Pipeline {
     std::vector<Detection> detections;
     Cloud cloud;
   };
-  struct VisualFrame {  // a depth frame's boxes, for the LiDAR tick nearest in stamp
+  struct VisualFrame {  // a depth frame's boxes, for the tick nearest in stamp
     double stamp = 0.0;
+    int camera = 0;
     std::vector<Detection> detections;
   };
   struct BoxesFrame {  // a color frame's person boxes with the camera's pose
     double stamp = 0.0;
+    int camera = 0;
     CameraView view;
+  };
+  struct StreamStamps {  // each camera's last stamps, for the out-of-order check
+    double depth = -1e300, color = -1e300;
   };
 
   void drain(bool all, std::vector<ObstacleFrame>& out);
@@ -76,6 +83,8 @@ class Pipeline {
   void detectColor(const ColorImage& image);
   void addBoxes(const Detections2D& boxes);
   ObstacleFrame fuseAndTrack(Tick tick);
+  void checkCamera(const SensorMessage& message) const;
+  std::vector<Detection> visualNear(double stamp, int skip_camera);
   std::vector<CameraView> viewsNear(double stamp) const;
   void emitCameraTicks(double before, std::vector<ObstacleFrame>& out);
   bool tickReady(const Tick& tick, bool all) const;
@@ -92,11 +101,12 @@ class Pipeline {
   std::deque<Tick> ticks_;             // detections waiting for their fusion tick
   std::deque<VisualFrame> visual_;     // recent depth results (fused mode), bounded
   std::deque<BoxesFrame> boxes_;       // recent 2D boxes, bounded
-  std::deque<double> camera_ticks_;    // depth stamps still owed an output frame
+  std::deque<double> camera_ticks_;    // primary depth stamps still owed an output frame
   ObstacleFrame last_output_;
   bool have_output_ = false;
   double newest_stamp_ = -1e300;  // the input's progress
-  double last_scan_stamp_ = -1e300, last_depth_stamp_ = -1e300, last_color_stamp_ = -1e300;
+  double last_scan_stamp_ = -1e300;
+  std::vector<StreamStamps> camera_stamps_;  // per camera
   StageTimings timings_;
   PipelineCounters counters_;
   FrameSnapshot last_;

@@ -39,7 +39,7 @@ struct SimOptions {
   int observable_min_depth_pixels = 150;  // …or this many pixels in the nearest depth frame
 };
 
-// Mid-360 on top of the body, D435i depth and color looking forward from (0.1, 0, 0).
+// Mid-360 on top of the body, one D435i looking forward from (0.1, 0, 0).
 SensorRig defaultRig();
 
 class Simulator {
@@ -67,10 +67,11 @@ class Simulator {
   const SimOptions& options() const { return options_; }
 
   // Frame `index` of one stream, rendered on demand (the stamps are left at 0 in the
-  // results' frames; see stampOf).
+  // results' frames; see stampOf). Depth and color frames are per camera of the rig (all
+  // cameras share their stamps); std::out_of_range for a camera the rig does not have.
   LidarResult lidarScan(std::int64_t index) const;
-  DepthResult depthFrame(std::int64_t index) const;
-  Detections2D detections(std::int64_t index) const;
+  DepthResult depthFrame(std::int64_t index, int camera = 0) const;
+  Detections2D detections(std::int64_t index, int camera = 0) const;
   OdometryMsg odometry(std::int64_t index) const;
   double stampOf(Stream stream, std::int64_t index) const;
   double timeOf(Stream stream, std::int64_t index) const;  // relative to start_stamp
@@ -80,6 +81,7 @@ class Simulator {
  private:
   struct Schedule {
     std::int64_t period_ns = 0, offset_ns = 0, count = 0, next = 0;
+    int camera = 0;  // the next frame's camera (depth and color)
   };
   struct PendingTruth {
     TruthFrame frame;
@@ -89,8 +91,9 @@ class Simulator {
 
   std::int64_t timeNs(Stream s, std::int64_t index) const;
   std::int64_t nearestDepthFrame(std::int64_t t_ns) const;
-  Rng rngFor(Stream s, std::int64_t index) const;
-  SensorMessage emit(Stream s, std::int64_t index);
+  Rng rngFor(Stream s, std::int64_t index, int camera = 0) const;
+  const CameraRig& cameraAt(int camera) const;
+  SensorMessage emit(Stream s, std::int64_t index, int camera);
   void finalizeTruth(bool all);
 
   World world_;

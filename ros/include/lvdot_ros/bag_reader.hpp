@@ -23,7 +23,9 @@ enum class Use { kIgnore, kIfPresent, kRequire };
 struct BagReaderOptions {
   TopicsConfig topics;
   std::string tf_static = "/tf_static";
-  RigConfig rig;                          // for whatever the bag's camera_info/tf_static lack
+  // The cameras (with their topics), and mounts and intrinsics for whatever the bag's
+  // camera_info / tf_static lack.
+  RigConfig rig;
   FrameIds frames = FrameIds::fromBag();  // an empty name is taken from the bag (see frames())
   Use lidar = Use::kIfPresent, depth = Use::kIfPresent, color = Use::kIfPresent;
   double reorder_window = 0.5;  // s of bag time a message waits for earlier-stamped ones
@@ -43,9 +45,13 @@ struct TopicCounts {
 };
 
 // Which parts of rig() the bag provided (the others come from BagReaderOptions::rig).
-struct RigSources {
-  bool lidar_extrinsics = false, depth_extrinsics = false, color_extrinsics = false;
+struct CameraSources {
+  bool depth_extrinsics = false, color_extrinsics = false;
   bool depth_intrinsics = false, color_intrinsics = false;
+};
+struct RigSources {
+  bool lidar_extrinsics = false;
+  std::vector<CameraSources> cameras;  // per camera of BagReaderOptions::rig
 };
 
 class BagReader {
@@ -75,8 +81,10 @@ class BagReader {
   const RigSources& rigSources() const;
   const FrameIds& frames() const;  // as resolved: option, else from the bag's messages
   bool hasLidar() const;           // streamed (present and not ignored)
-  bool hasDepth() const;
+  bool hasDepth() const;           // of any camera
   bool hasColor() const;
+  bool hasDepth(std::size_t camera) const;
+  bool hasColor(std::size_t camera) const;
   const std::string& odometryTopic() const;  // the odom or the pose topic
   const std::map<std::string, TopicCounts>& counts() const;
   // Oddities that did not stop reading (an unusable camera_info or transform, …).

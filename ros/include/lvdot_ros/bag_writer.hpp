@@ -18,12 +18,15 @@ class Simulator;
 namespace lvdot::ros1 {
 
 // Each message goes out with bag time = its header stamp. Before the first one, the rig's
-// extrinsics go out once on /tf_static (latched, stamped as that first message).
+// extrinsics go out once on /tf_static (latched, stamped as that first message). Camera
+// i's messages go to camera_topics[i] in camera i's frames (FrameIds::camera).
 class BagWriter {
  public:
-  // Throws BagError naming the file when it cannot be created.
+  // Throws BagError naming the file when it cannot be created, or when camera_topics has
+  // fewer entries than the rig has cameras.
   BagWriter(const std::string& path, const SensorRig& rig, TopicsConfig topics = {},
-            FrameIds frames = {});
+            FrameIds frames = {},
+            std::vector<CameraTopics> camera_topics = RigConfig{}.cameraTopics());
   ~BagWriter();  // closes the bag (errors then are swallowed: call close() to see them)
 
   // Odometry, a LiDAR scan, a depth frame (16UC1 mm, followed by its camera_info) or a
@@ -31,8 +34,8 @@ class BagWriter {
   // which have no place in the bag. Throws BagError for a message that cannot be written
   // (a stamp ≤ 0, a wrong image type …).
   bool write(const SensorMessage& message);
-  // The color camera_info alone: the simulator has color frames but no color images.
-  void writeColorInfo(double stamp);
+  // A color camera_info alone: the simulator has color frames but no color images.
+  void writeColorInfo(double stamp, int camera = 0);
   // Writes the index and closes the file; later writes throw.
   void close();
 
@@ -40,6 +43,7 @@ class BagWriter {
 
  private:
   void start(double stamp);
+  std::size_t cameraIndex(int camera) const;  // checked
   template <typename M>
   void put(const std::string& topic, const M& message);
 
@@ -49,6 +53,7 @@ class BagWriter {
   SensorRig rig_;
   TopicsConfig topics_;
   FrameIds frames_;
+  std::vector<CameraTopics> camera_topics_;
   bool started_ = false;
   long messages_ = 0;
 };
@@ -62,7 +67,7 @@ struct SimulationBagSummary {
 // at each one's stamp. Throws BagError.
 SimulationBagSummary writeSimulationBag(
     const std::string& path, sim::Simulator& simulator, const TopicsConfig& topics = {},
-    const FrameIds& frames = {},
-    const std::function<void(const Detections2D&)>& on_detections = {});
+    const FrameIds& frames = {}, const std::function<void(const Detections2D&)>& on_detections = {},
+    const std::vector<CameraTopics>& camera_topics = RigConfig{}.cameraTopics());
 
 }  // namespace lvdot::ros1
