@@ -37,7 +37,8 @@ int runSim(const SimCommandOptions& o) {
   if (!det2d) throw std::runtime_error(det2d_path + ": cannot open for writing");
   const auto summary =
       ros1::writeSimulationBag(o.out + "/scene.bag", simulator, config.topics, {},
-                               [&](const Detections2D& d) { det2d << toDet2dLine(d) << "\n"; });
+                               [&](const Detections2D& d) { det2d << toDet2dLine(d) << "\n"; },
+                               config.rig.cameraTopics());
   det2d.close();
   if (!det2d) throw std::runtime_error(det2d_path + ": write failed");
   writeTruth(o.out + "/truth.json", simulator.truth(), simulator.meta());

@@ -67,6 +67,45 @@ TEST(CliBag, SimulatedBagTrackedFromTheBagScoresAsTheDemo) {
   EXPECT_TRUE(std::filesystem::exists(out + "/timing.json"));
 }
 
+TEST(CliBag, TwoCameraBagTrackedFromTheBagScoresAsTheDemo) {
+  // Every camera of the configuration's list goes into the bag on its own topics and comes
+  // back out of it with its own intrinsics and extrinsics.
+  const std::string dir = tempDir("bag_two"),
+                    rig = std::string(LVDOT_SOURCE_DIR) + "/config/two_cameras.yaml";
+  const std::string common = " --scenario corridor --seed 1 --duration 3 --config " + rig;
+  ASSERT_EQ(run("sim" + common + " --out " + dir + "/sim").code, 0);
+  const Result r = run("run --mode camera --config " + rig + " --bag " + dir +
+                       "/sim/scene.bag --det2d " + dir + "/sim/det2d.jsonl --out " + dir + "/run");
+  ASSERT_EQ(r.code, 0) << r.output;
+  ASSERT_EQ(run("demo --mode camera" + common + " --out " + dir + "/demo").code, 0);
+  const Result from_bag =
+      run("eval --json --truth " + dir + "/sim/truth.json --tracks " + dir + "/run/tracks.jsonl");
+  const Result from_demo =
+      run("eval --json --truth " + dir + "/demo/truth.json --tracks " + dir + "/demo/tracks.jsonl");
+  ASSERT_EQ(from_bag.code, 0) << from_bag.output;
+  // The same counts; the rear mount goes through tf_static's quaternion, which moves the
+  // boxes by ~1e-16 m.
+  const auto bag = nlohmann::json::parse(from_bag.output);
+  const auto demo = nlohmann::json::parse(from_demo.output);
+  ASSERT_EQ(bag["curve"].size(), demo["curve"].size());
+  for (std::size_t i = 0; i < bag["curve"].size(); ++i) {
+    const auto &b = bag["curve"][i], &d = demo["curve"][i];
+    for (const char* k : {"tp", "fp", "fn"}) EXPECT_EQ(b[k], d[k]) << k << " at " << b["iou"];
+    if (!d["position_error"].is_null()) {
+      EXPECT_NEAR(b["position_error"].get<double>(), d["position_error"].get<double>(), 1e-12);
+    }
+  }
+  EXPECT_EQ(bag["id_switches"], demo["id_switches"]);
+  EXPECT_GT(bag["thresholds"][0]["tp"].get<int>(), 20);
+  const nlohmann::json summary = readJson(dir + "/run/summary.json");
+  EXPECT_EQ(summary["pipeline"]["depth_processed"], 90);  // 45 frames of each camera
+  EXPECT_EQ(summary["pipeline"]["boxes_processed"], 90);
+  // Without the configuration the bag's rear camera is not read: only the front's topics.
+  const Result one = run("run --mode camera --bag " + dir + "/sim/scene.bag --out " + dir + "/one");
+  EXPECT_EQ(one.code, 1);
+  EXPECT_NE(one.output.find("/camera/depth/image_rect_raw"), std::string::npos) << one.output;
+}
+
 TEST(CliBag, TruncatedBagExitsOneNamingTheFileAndKeepsTheTracks) {
   const std::string sim = simDir(), dir = tempDir("bag_cut");
   const auto size = std::filesystem::file_size(sim + "/scene.bag");
