@@ -4,6 +4,7 @@
 #include <gtest/gtest.h>
 #include <unistd.h>
 
+#include <algorithm>
 #include <filesystem>
 #include <map>
 #include <opencv2/core.hpp>
@@ -282,7 +283,8 @@ TEST(RosMultiCamera, WriterChecksCamerasAndTheirFrames) {
   EXPECT_TRUE(reader.rig().cameras[1].body_to_depth.isApprox(rig.cameras[1].body_to_depth, 1e-12));
   EXPECT_TRUE(reader.rig().cameras[1].body_to_color.isApprox(rig.cameras[1].body_to_color, 1e-12));
   const Stamps stamps = readAll(reader);
-  ASSERT_EQ(stamps.of[2].size(), 1u);
+  EXPECT_EQ(stamps.of[2].size(), 1u);
+  EXPECT_EQ(reader.counts().at("/rear/depth/image_rect_raw").read, 1);
 
   // Fewer topic sets than cameras; one frame for a camera whose depth and color differ.
   EXPECT_THROW(BagWriter(dir.file("few.bag"), rig, {}, {}, {topics[0]}), BagError);
@@ -330,8 +332,11 @@ TEST(RosMultiCamera, PipelineFromTheBagTracksAsFromTheSimulator) {
   EXPECT_EQ(replay.counters().depth_processed, 60);  // both cameras' frames
   EXPECT_EQ(replay.counters().boxes_processed, 60);
   EXPECT_EQ(direct.counters().depth_processed, 60);
+  // The same frames and tracks; the boxes within rounding, as the odometry's pose went
+  // through a quaternion (1e-17 apart).
   ASSERT_EQ(got.size(), want.size());
   std::size_t obstacles = 0;
+  double worst = 0.0;
   for (std::size_t f = 0; f < want.size(); ++f) {
     ASSERT_EQ(got[f].stamp, want[f].stamp) << f;
     ASSERT_EQ(got[f].obstacles.size(), want[f].obstacles.size()) << "frame " << f;
@@ -339,13 +344,16 @@ TEST(RosMultiCamera, PipelineFromTheBagTracksAsFromTheSimulator) {
       const Obstacle& a = got[f].obstacles[i];
       const Obstacle& b = want[f].obstacles[i];
       EXPECT_EQ(a.id, b.id) << "frame " << f << " obstacle " << i;
-      EXPECT_EQ(a.box.center, b.box.center) << "frame " << f << " obstacle " << i;
-      EXPECT_EQ(a.box.size, b.box.size) << "frame " << f << " obstacle " << i;
-      EXPECT_EQ(a.velocity, b.velocity) << "frame " << f << " obstacle " << i;
-      EXPECT_EQ(a.dynamic, b.dynamic);
-      EXPECT_EQ(a.person, b.person);
+      EXPECT_EQ(a.dynamic, b.dynamic) << "frame " << f << " obstacle " << i;
+      EXPECT_EQ(a.person, b.person) << "frame " << f << " obstacle " << i;
+      EXPECT_EQ(a.age, b.age) << "frame " << f << " obstacle " << i;
+      for (const auto& [x, y] :
+           {std::pair(a.box.center, b.box.center), std::pair(a.box.size, b.box.size),
+            std::pair(a.velocity, b.velocity)})
+        worst = std::max(worst, (x - y).cwiseAbs().maxCoeff());
     }
     obstacles += want[f].obstacles.size();
   }
+  EXPECT_LE(worst, 1e-12);
   EXPECT_GT(obstacles, 0u);  // the comparison is of something
 }
