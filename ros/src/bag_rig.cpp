@@ -96,8 +96,6 @@ void extrinsics(const StaticTransforms& tf, const std::string& body, const std::
                          frame + "'; using the configured extrinsics");
 }
 
-}  // namespace
-
 // Intrinsics and frames of camera `i`; its extrinsics come once /tf_static is read.
 void readCameraStreams(BagSource& source, const TopicPlan& plan, const BagReaderOptions& o,
                        std::size_t i, BagRig& out) {
@@ -117,6 +115,20 @@ void readCameraStreams(BagSource& source, const TopicPlan& plan, const BagReader
   frames.color = pick(given.color, color.frame);
 }
 
+// Two cameras in one frame would get one mount: most likely a misconfigured driver.
+void warnSharedFrames(BagRig& out) {
+  const auto& f = out.frames.cameras;
+  const auto& rig = out.rig.cameras;
+  for (std::size_t i = 0; i < f.size(); ++i)
+    for (std::size_t j = 0; j < i; ++j)
+      for (const std::string& frame : {f[i].depth, f[i].color})
+        if (!frame.empty() && (frame == f[j].depth || frame == f[j].color))
+          out.warnings.push_back("cameras '" + rig[j].name + "' and '" + rig[i].name +
+                                 "' are both in frame '" + frame + "': they get one mount");
+}
+
+}  // namespace
+
 BagRig readRig(BagSource& source, const TopicPlan& plan, const BagReaderOptions& o) {
   BagRig out;
   out.rig = o.rig.toRig();
@@ -130,6 +142,7 @@ BagRig readRig(BagSource& source, const TopicPlan& plan, const BagReaderOptions&
   out.sources.cameras.resize(cameras);
   out.frames.cameras.resize(cameras);
   for (std::size_t i = 0; i < cameras; ++i) readCameraStreams(source, plan, o, i, out);
+  warnSharedFrames(out);
   const StaticTransforms tf = readStatic(source, plan, o.tf_static, out);
   const std::string& body = out.frames.body;
   extrinsics(tf, body, out.frames.lidar, o.tf_static, out.rig.body_to_lidar,

@@ -1,4 +1,5 @@
 #include <ros/message_traits.h>
+#include <map>
 #include <sstream>
 
 #include "bag_setup.hpp"
@@ -76,8 +77,16 @@ TopicPlan planTopics(const BagSource& source, const BagReaderOptions& options,
     return false;
   };
   plan.lidar = use(options.lidar, "LiDAR", t.lidar, msg::PointCloud2{});
+  std::map<std::string, std::string> stream_of;  // a topic read for two streams is an error
   for (const CameraConfig& camera : options.rig.cameras) {
     const CameraTopics& c = camera.topics;
+    for (const auto& [topic, stream] : {std::pair(&c.depth, "depth"), {&c.color, "color"}}) {
+      const std::string who = "camera '" + camera.name + "' " + stream;
+      const auto [it, added] = stream_of.emplace(*topic, who);
+      if (!added)
+        throw BagError("bag '" + path + "': " + it->second + " and " + who +
+                       " are configured on the same topic '" + *topic + "'");
+    }
     const std::string name = "camera '" + camera.name + "' ";
     CameraPlan p;
     p.depth = use(options.depth, name + "depth", c.depth, msg::Image{});

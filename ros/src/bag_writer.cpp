@@ -3,6 +3,8 @@
 #include <ros/message_traits.h>
 #include <rosbag/bag.h>
 
+#include <map>
+
 #include "lvdot_ros/camera_info.hpp"
 #include "lvdot_ros/image.hpp"
 #include "lvdot_ros/odometry.hpp"
@@ -30,6 +32,34 @@ boost::shared_ptr<ros::M_string> latched() {
                     {"latching", "1"}});
 }
 
+// Each sensor needs a frame of its own in tf_static (a camera's depth and color may share
+// one, see rigTransforms), and each camera stream a topic of its own; else a reader would
+// give one camera's mount or frames to another.
+void checkDistinct(const std::string& path, const FrameIds& frames,
+                   const std::vector<CameraTopics>& topics, const SensorRig& rig) {
+  std::map<std::string, std::string> frame_of, topic_of;  // name → whose
+  const auto claim = [&](std::map<std::string, std::string>& owner, const std::string& name,
+                         const std::string& who, const char* what) {
+    const auto [it, added] = owner.emplace(name, who);
+    if (!added && it->second != who)
+      throw BagError("bag '" + path + "': " + it->second + " and " + who + " have the same " +
+                     what + " '" + name + "'");
+  };
+  claim(frame_of, frames.body, "the body", "frame");
+  claim(frame_of, frames.lidar, "the LiDAR", "frame");
+  for (std::size_t i = 0; i < rig.cameras.size(); ++i) {
+    const std::string who = "camera '" + rig.cameras[i].name + "'";
+    claim(frame_of, frames.cameras[i].depth, who, "frame");
+    claim(frame_of, frames.cameras[i].color, who, "frame");
+    const CameraTopics& t = topics[i];
+    for (const auto& [topic, stream] : {std::pair(&t.depth, " depth"),
+                                        {&t.depth_info, " depth info"},
+                                        {&t.color, " color"},
+                                        {&t.color_info, " color info"}})
+      claim(topic_of, *topic, who + stream, "topic");
+  }
+}
+
 }  // namespace
 
 BagWriter::BagWriter(const std::string& path, const SensorRig& rig, TopicsConfig topics,
@@ -47,6 +77,7 @@ BagWriter::BagWriter(const std::string& path, const SensorRig& rig, TopicsConfig
   for (std::size_t i = 0; i < rig_.cameras.size(); ++i)
     camera_frames.push_back(frames_.camera(i, rig_.cameras[i].name));
   frames_.cameras = std::move(camera_frames);
+  checkDistinct(path, frames_, camera_topics_, rig_);
   try {
     bag_->bag.open(path, rosbag::bagmode::Write);
   } catch (const std::exception& e) {

@@ -298,6 +298,35 @@ TEST(RosMultiCamera, WriterChecksCamerasAndTheirFrames) {
   }
 }
 
+TEST(RosMultiCamera, CamerasNeedFramesAndTopicsOfTheirOwn) {
+  TempDir dir;
+  const SensorRig rig = writtenRig();
+  std::vector<CameraTopics> topics = twoCameraConfig().cameraTopics();
+  // A second camera named "camera" would default to the first one's frames.
+  SensorRig clash = rig;
+  clash.cameras[1].name = "camera";
+  FrameIds one;
+  one.cameras.resize(1);
+  try {
+    BagWriter(dir.file("clash.bag"), clash, {}, one, topics);
+    ADD_FAILURE() << "no error";
+  } catch (const BagError& e) {
+    EXPECT_TRUE(contains(e.what(), "'camera_depth_optical_frame'")) << e.what();
+  }
+  FrameIds lidar_frame;
+  lidar_frame.cameras = {{"f_depth", "f_color"}, {"livox_frame", "r_color"}};
+  EXPECT_THROW(BagWriter(dir.file("lidar.bag"), rig, {}, lidar_frame, topics), BagError);
+  std::vector<CameraTopics> same = topics;
+  same[1].depth = same[0].depth;
+  EXPECT_THROW(BagWriter(dir.file("topics.bag"), rig, {}, {}, same), BagError);
+  // The reader refuses two cameras on one topic rather than give one's frames to the other.
+  BagReaderOptions options;
+  options.rig = twoCameraConfig();
+  options.rig.cameras[1].topics.depth = options.rig.cameras[0].topics.depth;
+  const std::string error = errorOf(twoCameraBag().path, options);
+  EXPECT_TRUE(contains(error, "camera 'front' depth and camera 'rear' depth")) << error;
+}
+
 TEST(RosMultiCamera, PipelineFromTheBagTracksAsFromTheSimulator) {
   const TwoCameraBag& bag = twoCameraBag();
   Config config;
