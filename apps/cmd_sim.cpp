@@ -35,10 +35,9 @@ int runSim(const SimCommandOptions& o) {
   const std::string det2d_path = o.out + "/det2d.jsonl";
   std::ofstream det2d(det2d_path);
   if (!det2d) throw std::runtime_error(det2d_path + ": cannot open for writing");
-  const auto summary =
-      ros1::writeSimulationBag(o.out + "/scene.bag", simulator, config.topics, {},
-                               [&](const Detections2D& d) { det2d << toDet2dLine(d) << "\n"; },
-                               config.rig.cameraTopics());
+  const auto summary = ros1::writeSimulationBag(
+      o.out + "/scene.bag", simulator, config.topics, {},
+      [&](const Detections2D& d) { det2d << toDet2dLine(d) << "\n"; }, config.rig.cameraTopics());
   det2d.close();
   if (!det2d) throw std::runtime_error(det2d_path + ": write failed");
   writeTruth(o.out + "/truth.json", simulator.truth(), simulator.meta());

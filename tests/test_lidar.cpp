@@ -3,6 +3,7 @@
 #include <cmath>
 #include <limits>
 
+#include "lvdot/detection/box_clusters.hpp"
 #include "lvdot/detection/cluster_split.hpp"
 #include "lvdot/detection/whole_box.hpp"
 #include "lvdot/lidar/lidar_detector.hpp"
@@ -136,4 +137,35 @@ TEST(Lidar, PersonTouchingACartIsSplitByHeight) {
   // A lone low object, or a lone person, stays whole.
   EXPECT_EQ(splitTallFromLow(parts[1], {0, 0, 1.1}, {}, {}).size(), 1u);
   EXPECT_EQ(splitTallFromLow(parts[0], {0, 0, 1.1}, {}, {}).size(), 1u);
+}
+
+// Beam edge -7° from a sensor at z = 1.1: at 3 m it lies at 1.1 - 3 tan 7° = 0.732 m, at 8 m
+// at 0.118 m (below the 0.2 m floor band: a cut there is the floor's, the object is flat).
+TEST(Lidar, FlatClusterOnTheBeamEdgeIsCutNotFlat) {
+  ClusterLimits limits;
+  limits.cut_elevation_deg = -7.0;  // margin 0.1, ground 0.2
+  const Eigen::Vector3d sensor(0, 0, 1.1);
+  // A cart's top seen from 3 m: returns from 0.75 (on the edge) to 0.9.
+  EXPECT_TRUE(cutByBeams(Box3::fromMinMax({3.0, -0.3, 0.75}, {3.6, 0.3, 0.9}), sensor, limits));
+  // A slab floating 0.2 m above the edge (a tabletop seen whole): its bottom was seen.
+  EXPECT_FALSE(cutByBeams(Box3::fromMinMax({3.0, -0.3, 0.95}, {3.6, 0.3, 1.0}), sensor, limits));
+  // Far away the edge is under the floor band.
+  EXPECT_FALSE(cutByBeams(Box3::fromMinMax({8.0, -0.3, 0.2}, {8.6, 0.3, 0.4}), sensor, limits));
+  limits.cut_elevation_deg = std::numeric_limits<double>::quiet_NaN();  // disabled
+  EXPECT_FALSE(cutByBeams(Box3::fromMinMax({3.0, -0.3, 0.75}, {3.6, 0.3, 0.9}), sensor, limits));
+
+  // The detector keeps such a cluster (0.15 m tall, under min_object_height) as a box from
+  // the floor, and drops it with the exception disabled.
+  Cloud top;
+  for (int i = 0; i < 12; ++i)
+    for (int j = 0; j < 4; ++j)
+      for (int k = 0; k < 3; ++k)
+        top.push_back(Point(3.0f + 0.05f * j, -0.3f + 0.05f * i, 0.75f + 0.07f * k));
+  ClusterLimits on = limits;
+  on.cut_elevation_deg = -7.0;
+  const auto kept = boxClusters({top}, sensor, on, WholeBoxConfig{}, kFromLidar);
+  ASSERT_EQ(kept.size(), 1u);
+  EXPECT_NEAR(kept[0].box.min().z(), 0.0, 1e-6);
+  EXPECT_NEAR(kept[0].box.max().z(), 0.89, 1e-6);
+  EXPECT_TRUE(boxClusters({top}, sensor, limits, WholeBoxConfig{}, kFromLidar).empty());
 }

@@ -69,11 +69,13 @@ TEST(TrackingTracker, TwoDetectionsNeverShareATrack) {
   }
 }
 
-// A walker at 1 m/s is hidden for 5 frames (0.5 s). It is reported while coasting, close to
-// where it really is (constant velocity: error = velocity error × 0.5 s, < 0.2 m), and it
-// comes back under the same id.
+// A walker at 1 m/s is hidden for 5 frames (0.5 s). It is reported for the first
+// coast_output_frames = 2 of them, close to where it really is (constant velocity: error =
+// velocity error × 0.2 s, < 0.2 m), then kept unreported, and it comes back under the same id.
 TEST(TrackingTracker, CoastsThroughOcclusionAndKeepsId) {
-  Tracker tracker;
+  const TrackerConfig cfg;
+  ASSERT_EQ(cfg.coast_output_frames, 2);
+  Tracker tracker(cfg);
   Rng rng(8);
   const Eigen::Vector3d p0(-2, 3, 0.85), v(1, 0, 0);
   int id = -1;
@@ -83,6 +85,11 @@ TEST(TrackingTracker, CoastsThroughOcclusionAndKeepsId) {
     const bool hidden = i >= 20 && i < 25;
     Frame f = makeFrame(t, hidden ? std::vector<Object>{} : std::vector<Object>{{p}}, rng);
     const ObstacleFrame out = tracker.update(f.detections, &f.scene);
+    ASSERT_EQ(tracker.tracks().size(), 1u) << "frame " << i;
+    if (i >= 22 && i < 25) {
+      EXPECT_TRUE(out.obstacles.empty()) << "frame " << i;
+      continue;
+    }
     ASSERT_EQ(out.obstacles.size(), 1u) << "frame " << i;
     if (i == 0) id = out.obstacles[0].id;
     EXPECT_EQ(out.obstacles[0].id, id) << "frame " << i;
@@ -93,8 +100,9 @@ TEST(TrackingTracker, CoastsThroughOcclusionAndKeepsId) {
   }
 }
 
-// Hidden for good: reported while coasting for max_missed = 8 frames, gone on the 9th; a
-// detection at the same place afterwards is a new track.
+// Hidden for good: reported while coasting for coast_output_frames = 2 frames, alive but
+// unreported up to max_missed = 8, gone on the 9th; a detection at the same place afterwards
+// is a new track.
 TEST(TrackingTracker, DiesAfterMaxMissed) {
   const TrackerConfig cfg;
   Tracker tracker(cfg);
@@ -108,9 +116,13 @@ TEST(TrackingTracker, DiesAfterMaxMissed) {
   for (int m = 1; m <= cfg.max_missed + 1; ++m) {
     Frame f = makeFrame(0.1 * (9 + m), {}, rng);
     const ObstacleFrame out = tracker.update(f.detections, &f.scene);
-    if (m <= cfg.max_missed) {
+    if (m <= cfg.coast_output_frames) {
       ASSERT_EQ(out.obstacles.size(), 1u) << "missed " << m;
       EXPECT_EQ(out.obstacles[0].id, id);
+    } else if (m <= cfg.max_missed) {
+      EXPECT_TRUE(out.obstacles.empty()) << "missed " << m;
+      ASSERT_EQ(tracker.tracks().size(), 1u) << "missed " << m;
+      EXPECT_EQ(tracker.tracks()[0].id(), id);
     } else {
       EXPECT_TRUE(out.obstacles.empty());
       EXPECT_TRUE(tracker.tracks().empty());

@@ -56,6 +56,7 @@ TEST(TrackingFeatures, NonFiniteAndZeroAreDefined) {
 
 TEST(TrackingKalman, PredictAndUpdateHandComputed) {
   KalmanConfig cfg;
+  cfg.r_pos = 0.04;  // the reference's value, which the hand computation below uses
   KalmanFilter kf(cfg, {0, 0, 0});
   KalmanObservation z;
   z.position = {1, 0, 0};

@@ -1,8 +1,23 @@
 #include "lvdot/detection/box_clusters.hpp"
 
+#include <algorithm>
+#include <cmath>
 #include <utility>
 
 namespace lvdot {
+
+bool cutByBeams(const Box3& visible, const Eigen::Vector3d& viewpoint,
+                const ClusterLimits& limits) {
+  if (!std::isfinite(limits.cut_elevation_deg)) return false;
+  // The lowest returns come from the near face, where the edge is highest.
+  const Eigen::Vector3d lo = visible.min(), hi = visible.max();
+  const double dx = std::max({lo.x() - viewpoint.x(), 0.0, viewpoint.x() - hi.x()});
+  const double dy = std::max({lo.y() - viewpoint.y(), 0.0, viewpoint.y() - hi.y()});
+  constexpr double kDegToRad = 3.14159265358979323846 / 180.0;
+  const double edge =
+      viewpoint.z() + std::hypot(dx, dy) * std::tan(limits.cut_elevation_deg * kDegToRad);
+  return edge > limits.ground_height + limits.cut_margin && lo.z() <= edge + limits.cut_margin;
+}
 
 std::vector<Detection> boxClusters(std::vector<Cloud> clusters, const Eigen::Vector3d& viewpoint,
                                    const ClusterLimits& limits, const WholeBoxConfig& box_config,
@@ -23,7 +38,7 @@ std::vector<Detection> boxClusters(std::vector<Cloud> clusters, const Eigen::Vec
   for (Cloud& points : parts) {
     const Box3 visible = boundingBox(points);
     if ((visible.size.array() > limits.max_size.array()).any()) continue;
-    if (visible.size.z() < limits.min_height) continue;
+    if (visible.size.z() < limits.min_height && !cutByBeams(visible, viewpoint, limits)) continue;
     if (visible.max().z() >= limits.max_top) continue;
     Detection d;
     d.visible = visible;

@@ -92,6 +92,8 @@ void visitLidar(LidarDetectorConfig& c, V& v) {
   v.field("max_object_size", c.max_object_size, "m, larger clusters are structure", kPositive);
   v.field("min_object_height", c.min_object_height, "m, flatter clusters are ignored",
           kNonNegative);
+  v.field("min_elevation_deg", c.min_elevation_deg,
+          "lower beam edge: flat clusters cut by it are kept (<= -90: off)", Range{-180.0, 90.0});
   v.section("split", [&] { visitSplit(c.split, v); });
   v.field("structure_top_margin", c.structure_top_margin,
           "m, clusters reaching this close to roof_height are structure (< 0: off)");
@@ -234,6 +236,8 @@ void visitTracker(TrackerConfig& c, V& v) {
   v.field("output_coasting", c.output_coasting, "report tracks while they coast");
   v.field("coast_min_hits", c.coast_min_hits, "detections before a track is reported coasting",
           Range{0, 1000});
+  v.field("coast_output_frames", c.coast_output_frames,
+          "frames in a row a coasting track is reported", Range{0, 1000});
   v.field("coast_constant_velocity", c.coast_constant_velocity,
           "drop the acceleration while coasting");
   v.field("max_tracks", c.max_tracks, "hard bound on live tracks", Range{1, 100000});
@@ -294,6 +298,8 @@ void visitDynamic(DynamicConfig& c, V& v) {
   v.field("consistency", c.consistency, "frames without candidacy before turning static",
           Range{1, 100000});
   v.field("hold_on_speed", c.hold_on_speed, "once dynamic, speed alone keeps it a candidate");
+  v.field("need_displacement_evidence", c.need_displacement_evidence,
+          "no candidate when no point of a detection has a displacement verdict");
   v.field("person_is_dynamic", c.person_is_dynamic, "a 2D-confirmed person is dynamic");
   v.field("person_votes", c.person_votes, "2D person matches that confirm a person", Range{1, 64});
   v.field("person_window", c.person_window, "... within this many observed frames", Range{1, 64});

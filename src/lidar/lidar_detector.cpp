@@ -31,9 +31,11 @@ Cloud LidarDetector::filter(const LidarScan& scan, const Pose& world_from_lidar,
 LidarDetections LidarDetector::detect(const LidarScan& scan, const Pose& world_from_lidar) const {
   LidarDetections out;
   out.cloud = filter(scan, world_from_lidar, &out.non_finite);
-  const ClusterLimits limits =
+  ClusterLimits limits =
       clusterLimits(config_.max_object_size, config_.min_object_height, config_.roof_height,
                     config_.structure_top_margin, config_.split);
+  if (config_.min_elevation_deg > -90.0) limits.cut_elevation_deg = config_.min_elevation_deg;
+  limits.ground_height = config_.ground_height;
   out.detections = clusterAndBox(out.cloud, world_from_lidar.translation(), config_.dbscan, limits,
                                  box_config_, kFromLidar);
   return out;

@@ -52,7 +52,8 @@ std::vector<std::pair<int, int>> Tracker::match(const std::vector<Measurement>& 
 // Entry needs speed and displaced points; once dynamic, speed alone (hold_on_speed). With no
 // cloud this frame, or a detection without points (boxes-only input), speed alone decides.
 // With clouds but none frame_skip frames old yet (start-up) there is no candidate: better to
-// wait for the check than to trust the early, noisy speed.
+// wait for the check than to trust the early, noisy speed; so with points none of which the
+// check could judge (need_displacement_evidence).
 void Tracker::classify(Track& track, const Detection& detection, const Measurement& m,
                        const PastScene& past, bool have_scene) {
   const Eigen::Vector3d v = track.velocity();
@@ -64,7 +65,9 @@ void Tracker::classify(Track& track, const Detection& detection, const Measureme
   } else if (past.grid != nullptr) {
     const auto displaced = displacedFraction(detection.points, *past.grid,
                                              dynamic_.displacement_threshold, past.visibility);
-    candidate = isCandidate(speed, displaced, track.hits(), dynamic_);
+    const bool no_verdict =
+        !displaced && !detection.points.empty() && dynamic_.need_displacement_evidence;
+    candidate = !no_verdict && isCandidate(speed, displaced, track.hits(), dynamic_);
   }
   vote(track.dynamic(), candidate, m.person, dynamic_);
 }
@@ -122,7 +125,8 @@ ObstacleFrame Tracker::output(double stamp, const std::vector<char>& matched) co
   out.stamp = stamp;
   for (std::size_t i = 0; i < tracks_.size(); ++i) {
     const Track& t = tracks_[i];
-    const bool coasting_shown = config_.output_coasting && t.hits() >= config_.coast_min_hits;
+    const bool coasting_shown = config_.output_coasting && t.hits() >= config_.coast_min_hits &&
+                                t.missed() <= config_.coast_output_frames;
     if (!matched[i] && !coasting_shown) continue;
     Obstacle o;
     o.id = t.id();

@@ -4,6 +4,7 @@
 // depth-camera detectors.
 #include <Eigen/Core>
 #include <cstdint>
+#include <limits>
 #include <vector>
 
 #include "lvdot/core/dbscan.hpp"
@@ -20,7 +21,17 @@ struct ClusterLimits {
   double min_height = 0.3;                  // m, visible box
   double max_top = 1e9;                     // m, world z the visible top must stay below
   ClusterSplitConfig split{false, 1.2, 0.05, 8};
+  // The sensor's lower beam edge (elevation from the viewpoint, degrees; NaN: none). A
+  // cluster flatter than min_height whose bottom lies on that edge, above the floor band,
+  // was cut by the field of view — the top of a cart or a chair seen from close by — not
+  // flat clutter: it is kept, and its whole box reaches the floor.
+  double cut_elevation_deg = std::numeric_limits<double>::quiet_NaN();
+  double cut_margin = 0.1;     // m, a bottom this close above the edge lies on it
+  double ground_height = 0.2;  // m, world z of the floor band's top (cut there: flat)
 };
+
+// Whether a visible box's bottom lies on the lower beam edge of `limits` (see there).
+bool cutByBeams(const Box3& visible, const Eigen::Vector3d& viewpoint, const ClusterLimits& limits);
 
 std::vector<Detection> boxClusters(std::vector<Cloud> clusters, const Eigen::Vector3d& viewpoint,
                                    const ClusterLimits& limits, const WholeBoxConfig& box_config,

@@ -20,6 +20,9 @@ struct LidarDetectorConfig {
   DbscanConfig dbscan{0.3, 10, 5.0};  // radius (m), min points, density range (m)
   Eigen::Vector3d max_object_size{3.0, 3.0, 2.0};  // m, larger clusters are structure (walls)
   double min_object_height = 0.3;                  // m, flatter clusters are clutter on the floor
+  // ... unless their bottom lies on the beams' lower edge (Mid-360: -7°): cut by the field of
+  // view, like a cart's top seen from 3 m (box_clusters.hpp). <= -90 disables.
+  double min_elevation_deg = -7.0;  // deg
   // Clusters reaching within this of roof_height continue above the band: walls, pillars,
   // tall shelves seen between occlusion shadows, not obstacles that move. < 0 disables.
   double structure_top_margin = 0.05;  // m

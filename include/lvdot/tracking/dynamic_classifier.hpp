@@ -49,6 +49,11 @@ struct DynamicConfig {
   // 10 Hz) overlaps its own earlier body, has few displaced points, and would lose the
   // label after `consistency` frames.
   bool hold_on_speed = true;
+  // Without evidence — none of a detection's points had a verdict, all of them lying where
+  // the earlier scan could not see — a frame is no candidate. Such a detection is often
+  // structure uncovered by passers-by (a wall strip seen through a moving gap between
+  // people), whose apparent motion is fast; speed alone would make it dynamic.
+  bool need_displacement_evidence = true;
   bool person_is_dynamic = true;  // a track the 2D check confirmed as a person is dynamic
   // The 2D check confirms a person after person_votes of the track's last person_window
   // observed frames matched a person box. One match is not enough: a spurious 2D box, or

@@ -10,11 +10,14 @@
 namespace lvdot {
 
 struct KalmanConfig {
-  double p0 = 0.25;          // initial variance of p, v and a (m², (m/s)², (m/s²)²)
-  double q_pos = 0.01;       // process noise variance of p per step of `q_dt_ref`
-  double q_vel = 0.05;       // process noise variance of v per step of `q_dt_ref`
-  double q_acc = 0.05;       // process noise variance of a per step of `q_dt_ref`
-  double r_pos = 0.04;       // observation noise variance of P_t, m²
+  double p0 = 0.25;     // initial variance of p, v and a (m², (m/s)², (m/s²)²)
+  double q_pos = 0.01;  // process noise variance of p per step of `q_dt_ref`
+  double q_vel = 0.05;  // process noise variance of v per step of `q_dt_ref`
+  double q_acc = 0.05;  // process noise variance of a per step of `q_dt_ref`
+  // Whole-box centres of matched detections are off by ~0.04 m RMS per axis (simulated
+  // presets); 0.01 (σ 0.1 m) leaves room for occlusion outliers. The reference's 0.04
+  // (σ 0.2 m) made the track lag a walking person by about a decimetre.
+  double r_pos = 0.01;       // observation noise variance of P_t, m²
   double r_vel = 0.3;        // observation noise variance of V_t, (m/s)²
   double r_acc = 0.6;        // observation noise variance of A_t, (m/s²)²
   double q_dt_ref = 0.1;     // s; Q is given per step of this length and scaled by Δt / q_dt_ref,

@@ -24,6 +24,11 @@ struct TrackerConfig {
   // does not linger in the output for max_missed frames.
   bool output_coasting = true;
   int coast_min_hits = 3;
+  // ... and for at most this many frames in a row. A box extrapolated longer is mostly off
+  // the person (measured on the simulated presets: beyond 2 frames the reported coasting
+  // boxes are false positives at IoU 0.5 more often than not); the track itself lives on
+  // for max_missed frames, so a person seen again keeps their identity.
+  int coast_output_frames = 2;
   // Drop the acceleration while coasting: a noisy acceleration extrapolated for 0.8 s
   // drifts far (1 m/s² gives 0.32 m).
   bool coast_constant_velocity = true;
