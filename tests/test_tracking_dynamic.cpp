@@ -154,3 +154,38 @@ TEST(TrackingDynamic, SlowWalkerIsHeldBySpeedThenReleased) {
   EXPECT_GE(last_dynamic, stop + DynamicConfig{}.consistency);
   EXPECT_LT(last_dynamic, stop + 10 + DynamicConfig{}.consistency + 5);
 }
+
+// A box moving at 1 m/s whose every point lies where the earlier scans could not see (a
+// dense curtain stands between it and the sensor in every scene): the displacement check
+// has no verdict. That is what a wall strip seen through a moving gap in a crowd looks
+// like, so without evidence it is no candidate; with need_displacement_evidence off, speed
+// alone makes it dynamic.
+TEST(TrackingDynamic, NoDisplacementVerdictIsNoEvidence) {
+  Cloud curtain;  // y = 2, x in [-5, 5], z in [0, 2.4], 3 cm apart: no gap at 2° bins
+  for (double x = -5.0; x <= 5.0; x += 0.03)
+    for (double z = 0.0; z <= 2.4; z += 0.03)
+      curtain.emplace_back(static_cast<float>(x), 2.0f, static_cast<float>(z));
+  for (const bool need_evidence : {true, false}) {
+    DynamicConfig dynamic;
+    dynamic.need_displacement_evidence = need_evidence;
+    Tracker tracker(TrackerConfig{}, AssociationConfig{}, KalmanConfig{}, dynamic);
+    Rng rng(17);
+    int dynamic_frames = 0;
+    bool dynamic_at_end = false;
+    for (int i = 0; i < 40; ++i) {
+      const double t = 0.1 * i;
+      Frame f = makeFrame(t, {{{-2.0 + t, 3, 0.85}}}, rng);
+      f.scene.insert(f.scene.end(), curtain.begin(), curtain.end());
+      const ObstacleFrame out = tracker.update(f.detections, &f.scene);
+      ASSERT_EQ(out.obstacles.size(), 1u);
+      dynamic_frames += out.obstacles[0].dynamic ? 1 : 0;
+      dynamic_at_end = out.obstacles[0].dynamic;
+    }
+    if (need_evidence) {
+      EXPECT_EQ(dynamic_frames, 0);
+    } else {  // once the scene history exists (frame_skip), within 2 s and for good
+      EXPECT_TRUE(dynamic_at_end);
+      EXPECT_GE(dynamic_frames, 20);
+    }
+  }
+}
