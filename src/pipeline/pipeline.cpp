@@ -10,6 +10,18 @@ namespace {
 // Sensor messages waiting for odometry are bounded: with no pose for this many, the oldest
 // is decided with what is known (and skipped if its pose is unknown).
 constexpr std::size_t kMaxWaiting = 64;
+
+// Camera `camera`'s frame nearest `stamp`, if one is within `max_gap`.
+template <class Frame>
+const Frame* nearestOf(const std::deque<Frame>& frames, int camera, double stamp, double max_gap) {
+  const Frame* best = nullptr;
+  for (const Frame& f : frames) {
+    const double gap = std::abs(f.stamp - stamp);
+    if (f.camera == camera && gap <= max_gap && (!best || gap < std::abs(best->stamp - stamp)))
+      best = &f;
+  }
+  return best;
+}
 }  // namespace
 
 Mode parseMode(const std::string& name) {
@@ -149,13 +161,7 @@ std::vector<Detection> Pipeline::visualNear(double stamp, int skip_camera) {
   bool any = false;
   for (int c = 0; c < static_cast<int>(rig_.cameras.size()); ++c) {
     if (c == skip_camera) continue;
-    const VisualFrame* best = nullptr;
-    for (const VisualFrame& v : visual_) {
-      const double gap = std::abs(v.stamp - stamp);
-      if (v.camera == c && gap <= config_.pipeline.max_visual_gap &&
-          (!best || gap < std::abs(best->stamp - stamp)))
-        best = &v;
-    }
+    const VisualFrame* best = nearestOf(visual_, c, stamp, config_.pipeline.max_visual_gap);
     if (!best) continue;
     any = true;
     out.insert(out.end(), best->detections.begin(), best->detections.end());
@@ -168,13 +174,7 @@ std::vector<Detection> Pipeline::visualNear(double stamp, int skip_camera) {
 std::vector<CameraView> Pipeline::viewsNear(double stamp) const {
   std::vector<CameraView> views;
   for (int c = 0; c < static_cast<int>(rig_.cameras.size()); ++c) {
-    const BoxesFrame* best = nullptr;
-    for (const BoxesFrame& b : boxes_) {
-      const double gap = std::abs(b.stamp - stamp);
-      if (b.camera == c && gap <= config_.pipeline.boxes_lifetime &&
-          (!best || gap < std::abs(best->stamp - stamp)))
-        best = &b;
-    }
+    const BoxesFrame* best = nearestOf(boxes_, c, stamp, config_.pipeline.boxes_lifetime);
     if (best) views.push_back(best->view);
   }
   return views;
