@@ -18,12 +18,13 @@ NodeCore::CameraFacts* NodeCore::facts(int camera) {
 }
 
 void NodeCore::setFrame(Sensor sensor, const std::string& frame, int camera) {
-  CameraFacts* c = facts(camera);
-  std::string* f = sensor == Sensor::kLidar   ? &lidar_frame_
-                   : !c                       ? nullptr
-                   : sensor == Sensor::kDepth ? &c->depth_frame
-                                              : &c->color_frame;
-  if (f && f->empty()) *f = stripSlash(frame);
+  std::string* known = &lidar_frame_;
+  if (sensor != Sensor::kLidar) {
+    CameraFacts* c = facts(camera);
+    if (!c) return;
+    known = sensor == Sensor::kDepth ? &c->depth_frame : &c->color_frame;
+  }
+  if (known->empty()) *known = stripSlash(frame);
 }
 
 void NodeCore::setCamera(Sensor sensor, const PinholeCamera& intrinsics, int camera) {

@@ -2,10 +2,13 @@
 // land in that camera, and facts for a camera the configuration does not have are ignored.
 #include <gtest/gtest.h>
 
+#include "../tests/camera_expect.hpp"
 #include "node_core.hpp"
 
 namespace lvdot::ros1 {
 namespace {
+
+using test::expectSameCamera;
 
 constexpr double kT0 = 1700000000.0;
 
@@ -23,15 +26,6 @@ NodeOptions twoCameras(Mode mode) {
   o.config.rig.cameras[1].topics.depth = "/rear/depth/image_rect_raw";
   o.config.rig.cameras[1].topics.color = "/rear/color/image_raw";
   return o;
-}
-
-void expectSameCamera(const PinholeCamera& a, const PinholeCamera& b, const char* what) {
-  EXPECT_EQ(a.fx, b.fx) << what;
-  EXPECT_EQ(a.fy, b.fy) << what;
-  EXPECT_EQ(a.cx, b.cx) << what;
-  EXPECT_EQ(a.cy, b.cy) << what;
-  EXPECT_EQ(a.width, b.width) << what;
-  EXPECT_EQ(a.height, b.height) << what;
 }
 
 const PinholeCamera kFrontDepth{400.0, 410.0, 320.0, 240.0, 640, 480};

@@ -9,6 +9,7 @@
 #include <map>
 #include <opencv2/core.hpp>
 
+#include "camera_expect.hpp"
 #include "lvdot/pipeline/pipeline.hpp"
 #include "ros_fixtures.hpp"
 
@@ -17,6 +18,8 @@ using namespace lvdot::ros1;
 using namespace lvdot::ros1::testing;
 
 namespace {
+
+using test::expectSameCamera;
 
 constexpr double kT0 = 1700000000.0;
 
@@ -92,15 +95,6 @@ struct TwoCameraBag {
 const TwoCameraBag& twoCameraBag() {
   static const TwoCameraBag bag;
   return bag;
-}
-
-void expectSameCamera(const PinholeCamera& a, const PinholeCamera& b, const std::string& what) {
-  EXPECT_EQ(a.fx, b.fx) << what;
-  EXPECT_EQ(a.fy, b.fy) << what;
-  EXPECT_EQ(a.cx, b.cx) << what;
-  EXPECT_EQ(a.cy, b.cy) << what;
-  EXPECT_EQ(a.width, b.width) << what;
-  EXPECT_EQ(a.height, b.height) << what;
 }
 
 std::map<std::string, std::size_t> topicCounts(const BagReader& reader) {
