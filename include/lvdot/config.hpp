@@ -23,6 +23,7 @@ struct TopicsConfig {
   std::string lidar = "/livox/lidar";
   std::string odom = "/odom";
   std::string pose = "/pose";
+  std::string tf = "/tf";  // tf2_msgs/TFMessage: the body pose when there is no odometry
 };
 
 // One RGB-D camera's topics (a RealSense driver's defaults).
@@ -65,8 +66,15 @@ struct RigConfig {
 };
 
 struct PipelineConfig {
-  std::string world_frame = "map";
-  double max_pose_gap = 0.1;  // s, a sensor message with no body pose this close is skipped
+  std::string world_frame = "map";  // when the poses name none (static, simulator)
+  // Where the body pose comes from: "odometry" (topics.odom, else topics.pose), "tf" (the
+  // chain tf_world_frame -> body_frame on topics.tf), "static" (static_pose at every stamp:
+  // a sensor that does not move), or "auto": odometry, else tf, else an error.
+  std::string pose_source = "auto";
+  Eigen::Matrix4d static_pose = Eigen::Matrix4d::Identity();  // body in the world, "static"
+  std::string body_frame = "base_link";                       // the tf frame of the body ("tf")
+  std::string tf_world_frame;  // "" = the root of the tf tree above body_frame
+  double max_pose_gap = 0.1;   // s, a sensor message with no body pose this close is skipped
   // Multi-rate fusion is by stamp: a fusion tick (a LiDAR scan; a depth frame in camera
   // mode) waits until the input has reached its stamp plus this, so that camera data of a
   // close stamp that arrives later is still used. It is the latency fusion adds.

@@ -27,7 +27,8 @@ bool readConnection(RecordFile& file, IndexCounts& index) {
   bool ok = parseFields(data.data(), data.size(), fields);
   const auto id = static_cast<std::uint32_t>(field(r.header, "conn", 4, ok));
   if (!ok || !r.header.count("topic")) return false;
-  index.connections[id] = Connection{r.header.at("topic"), fields["type"], fields["md5sum"]};
+  index.connections[id] = Connection{r.header.at("topic"), fields["type"], fields["md5sum"],
+                                     fields["message_definition"]};
   return true;
 }
 

@@ -77,7 +77,8 @@ void RecordScanner::addConnection(const Fields& header, const std::uint8_t* data
   bool ok = parseFields(data, size, fields);
   const auto id = static_cast<std::uint32_t>(field(header, "conn", 4, ok));
   if (!ok || !header.count("topic")) return;  // unusable: its messages will be skipped
-  connections_[id] = Connection{header.at("topic"), fields["type"], fields["md5sum"]};
+  connections_[id] = Connection{header.at("topic"), fields["type"], fields["md5sum"],
+                                fields["message_definition"]};
 }
 
 bool RecordScanner::nextInChunk(ScannedMessage& out, const Want& want) {

@@ -19,6 +19,7 @@ namespace lvdot::ros1::detail {
 
 struct Connection {
   std::string topic, type, md5;
+  std::string definition;  // the message definition text the recorder stored
 };
 
 struct RawMessage {

@@ -21,6 +21,7 @@ void visitTopics(TopicsConfig& c, V& v) {
   v.field("lidar", c.lidar, "sensor_msgs/PointCloud2, x y z float32 in the LiDAR frame");
   v.field("odom", c.odom, "nav_msgs/Odometry: body pose in the world frame");
   v.field("pose", c.pose, "geometry_msgs/PoseStamped, used when there is no odometry");
+  v.field("tf", c.tf, "tf2_msgs/TFMessage, the body pose when there is no odometry");
 }
 
 template <class V>
@@ -49,7 +50,11 @@ void visitRig(RigConfig& c, V& v) {
 
 template <class V>
 void visitPipeline(PipelineConfig& c, V& v) {
-  v.field("world_frame", c.world_frame, "frame of the output boxes");
+  v.field("world_frame", c.world_frame, "frame of the output boxes when the poses name none");
+  v.field("pose_source", c.pose_source, "auto, odometry, tf or static");
+  v.field("static_pose", c.static_pose, "row-major 4x4 body pose in the world (static)");
+  v.field("body_frame", c.body_frame, "tf frame of the body (pose_source tf)");
+  v.field("tf_world_frame", c.tf_world_frame, "tf world frame; \"\" = root above body_frame");
   v.field("max_pose_gap", c.max_pose_gap, "s, skip sensor messages with no pose this close",
           kPositive);
   v.field("sync_window", c.sync_window, "s, a fusion tick waits this long for camera data",
@@ -98,6 +103,9 @@ void visitLidar(LidarDetectorConfig& c, V& v) {
   v.field("structure_top_margin", c.structure_top_margin,
           "m, clusters reaching this close to roof_height are structure (< 0: off)");
   v.field("seed", c.seed, "thinning seed (the scan stamp is mixed in)");
+  v.field("deskew", c.deskew, "move each point with the body pose at its own capture time");
+  v.field("stamp_at", c.stamp_at, "start or end: the sweep end the header stamp marks");
+  v.field("time_field", c.time_field, "per-point time field; \"\" = recognise drivers'");
 }
 
 template <class V>

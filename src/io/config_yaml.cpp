@@ -246,6 +246,12 @@ void checkRelations(const Config& c) {
               key, "topic '" + *topic + "' is rig.cameras[" + std::to_string(j) + "]'s already");
     }
   }
+  const std::string& source = c.pipeline.pose_source;
+  if (source != "auto" && source != "odometry" && source != "tf" && source != "static")
+    throw ConfigError("pipeline.pose_source",
+                      "expected auto, odometry, tf or static, got '" + source + "'");
+  if (c.lidar.stamp_at != "start" && c.lidar.stamp_at != "end")
+    throw ConfigError("lidar.stamp_at", "expected start or end, got '" + c.lidar.stamp_at + "'");
   const LidarCoverage& cov = c.fusion.lidar_coverage;
   if (cov.min_elevation_deg >= cov.max_elevation_deg)
     throw ConfigError("fusion.lidar_min_elevation_deg", "must be less than the max elevation");

@@ -15,6 +15,10 @@ namespace lvdot {
 struct LidarScan {
   double stamp = 0.0;
   Cloud points;
+  // Each point's capture time (s, on the stamp's clock), parallel to `points`; empty when
+  // the driver gave none. A sweep takes ~0.1 s: deskewing moves each point with the body
+  // pose at its own time.
+  std::vector<double> times;
 };
 
 // One depth image: CV_32FC1 metres along the optical axis, 0 where there is no return.

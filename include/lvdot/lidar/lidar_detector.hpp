@@ -28,6 +28,15 @@ struct LidarDetectorConfig {
   double structure_top_margin = 0.05;  // m
   ClusterSplitConfig split;            // a person and the cart or table they touch, apart
   std::uint64_t seed = 1;              // thinning seed; the scan stamp is mixed in per scan
+  // A sweep takes ~0.1 s: yawing at 1 rad/s smears a point 10 m away by up to 1 m. With
+  // per-point times, each point goes to the world with the body pose at its own time.
+  bool deskew = true;
+  // Which end of the sweep the header stamp marks ("start" or "end"), for drivers whose
+  // per-point times are relative to it.
+  std::string stamp_at = "start";
+  // The per-point time field; "" = recognise the common drivers' (Ouster t, Velodyne time,
+  // Hesai timestamp, Livox offset_time / timestamp, time_sec + time_nsec).
+  std::string time_field;
 };
 
 struct LidarDetections {

@@ -14,6 +14,7 @@
 #include <ros/serialization.h>
 #include <ros/time.h>
 #include <sensor_msgs/CameraInfo.h>
+#include <sensor_msgs/CompressedImage.h>
 #include <sensor_msgs/Image.h>
 #include <sensor_msgs/PointCloud2.h>
 #include <sensor_msgs/PointField.h>
@@ -67,6 +68,7 @@ using Header = std_msgs::Header_<A>;
 using PointField = sensor_msgs::PointField_<A>;
 using PointCloud2 = sensor_msgs::PointCloud2_<A>;
 using Image = sensor_msgs::Image_<A>;
+using CompressedImage = sensor_msgs::CompressedImage_<A>;
 using CameraInfo = sensor_msgs::CameraInfo_<A>;
 using Odometry = nav_msgs::Odometry_<A>;
 using PoseStamped = geometry_msgs::PoseStamped_<A>;
