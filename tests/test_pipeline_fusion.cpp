@@ -37,7 +37,7 @@ PipelineCounters runWithBoxes(std::optional<double> boxes_stamp, Box2 box) {
   for (int i = 0; i <= 100; ++i) {  // in stamp order: odometry, the scan, the boxes
     const double t = 0.01 * i;
     if (!scan_sent && t > 0.5) {
-      p.process(LidarScan{0.5, personCloud()});
+      p.process(LidarScan{0.5, personCloud(), {}});
       scan_sent = true;
     }
     if (!boxes_sent && t > *boxes_stamp) {
@@ -56,7 +56,7 @@ TEST(PipelineFusion, TwoDBoxesOlderThanTheirLifetimeAreIgnored) {
   // Where the person's whole box falls in the color image, found from a run without boxes.
   Pipeline probe(Config{}, Mode::kFused);
   for (int i = 0; i <= 100; ++i) probe.process(OdometryMsg{0.01 * i, Pose::Identity()});
-  probe.process(LidarScan{0.5, personCloud()});
+  probe.process(LidarScan{0.5, personCloud(), {}});
   probe.flush();
   ASSERT_EQ(probe.last().detections.size(), 1u);
   const SensorRig rig = Config{}.rig.toRig();

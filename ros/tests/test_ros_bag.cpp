@@ -112,7 +112,7 @@ TEST(RosBag, RigAndFramesComeFromTheBag) {
   {
     BagWriter writer(path, rig, {}, frames);
     writer.write(OdometryMsg{1700000000.0, Pose::Identity()});
-    writer.write(LidarScan{1700000000.05, {{1, 2, 3}}});
+    writer.write(LidarScan{1700000000.05, {{1, 2, 3}}, {}});
     writer.write(DepthFrame{1700000000.06, cv::Mat(480, 640, CV_32FC1, cv::Scalar(1.5))});
     writer.writeColorInfo(1700000000.07);
     writer.write(OdometryMsg{1700000000.1, Pose::Identity()});

@@ -30,7 +30,7 @@ msg::PoseStamped poseStamped(double stamp) {
 }
 
 msg::PointCloud2 cloud(double stamp) {
-  return toPointCloud2(LidarScan{stamp, {{1, 2, 3}}}, "livox_frame");
+  return toPointCloud2(LidarScan{stamp, {{1, 2, 3}}, {}}, "livox_frame");
 }
 
 // A message written at bag (receive) time `received`, header stamp as it is.

@@ -202,7 +202,7 @@ TEST(RosMultiCamera, ACameraTheBagLacksComesFromTheConfiguration) {
   {
     BagWriter writer(path, front_only, {}, {}, {topicsOf("front")});
     writer.write(OdometryMsg{kT0, Pose::Identity()});
-    writer.write(LidarScan{kT0 + 0.05, {{1, 2, 3}}});
+    writer.write(LidarScan{kT0 + 0.05, {{1, 2, 3}}, {}});
     writer.write(DepthFrame{kT0 + 0.06, cv::Mat(480, 640, CV_32FC1, cv::Scalar(1.5)), 0});
     writer.writeColorInfo(kT0 + 0.07, 0);
     writer.write(OdometryMsg{kT0 + 0.1, Pose::Identity()});

@@ -12,7 +12,7 @@ SensorMessage odom(double stamp) {
   return OdometryMsg{stamp, Pose::Identity()};
 }
 SensorMessage scan(double stamp) {
-  return LidarScan{stamp, {}};
+  return LidarScan{stamp, {}, {}};
 }
 
 }  // namespace
