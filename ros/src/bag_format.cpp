@@ -55,6 +55,10 @@ double seconds(std::uint64_t time) {
   return static_cast<double>(time & 0xffffffffu) + static_cast<double>(time >> 32) * 1e-9;
 }
 
+std::uint64_t nanoseconds(std::uint64_t time) {
+  return (time & 0xffffffffu) * 1000000000ull + (time >> 32);
+}
+
 RecordFile::RecordFile(const std::string& path) {
   std::error_code ec;
   size_ = std::filesystem::file_size(path, ec);

@@ -30,8 +30,9 @@ bool parseFields(const std::uint8_t* p, std::size_t n, Fields& out);
 char opOf(const Fields& header);  // 0 when there is none
 // A little-endian integer field of exactly `bytes` bytes; clears `ok` when it is not so.
 std::uint64_t field(const Fields& header, const std::string& name, std::size_t bytes, bool& ok);
-// A time field (sec, nsec) as seconds.
+// A time field (sec, nsec) as seconds, and as nanoseconds (exact, for ordering).
 double seconds(std::uint64_t time);
+std::uint64_t nanoseconds(std::uint64_t time);
 
 // Top-level records of a bag file. Every read checks the bytes are there; the first
 // failure is kept in error() with its file offset, and every later read fails.

@@ -15,6 +15,7 @@ struct IndexCounts {
   std::map<std::uint32_t, Connection> connections;
   std::map<std::uint32_t, std::size_t> messages;  // by connection
   double begin = 0.0, end = 0.0;
+  std::vector<ChunkSpan> chunks;
 };
 
 bool readConnection(RecordFile& file, IndexCounts& index) {
@@ -37,10 +38,14 @@ bool readChunkInfo(RecordFile& file, IndexCounts& index, bool first) {
   std::vector<std::uint8_t> data;
   if (!file.readHeader(r) || opOf(r.header) != kOpChunkInfo) return false;
   bool ok = true;
-  const double start = seconds(field(r.header, "start_time", 8, ok));
-  const double end = seconds(field(r.header, "end_time", 8, ok));
+  const std::uint64_t start_time = field(r.header, "start_time", 8, ok);
+  const std::uint64_t end_time = field(r.header, "end_time", 8, ok);
+  const std::uint64_t pos = field(r.header, "chunk_pos", 8, ok);
   const std::uint64_t count = field(r.header, "count", 4, ok);
-  if (!ok || r.data_len != 8 * count || !file.read(r.data_len, data)) return false;
+  if (!ok || r.data_len != 8 * count || pos >= file.size() || !file.read(r.data_len, data))
+    return false;
+  const double start = seconds(start_time), end = seconds(end_time);
+  index.chunks.push_back({pos, nanoseconds(start_time), nanoseconds(end_time)});
   for (std::uint64_t i = 0; i < count; ++i) {
     const std::uint32_t id = u32(data.data() + 8 * i);
     if (!index.connections.count(id)) return false;
@@ -86,6 +91,8 @@ BagSummary readIndex(const std::string& path) {
   }
   summary.begin = index.begin;
   summary.end = index.end;
+  summary.connections = std::move(index.connections);
+  summary.chunks = std::move(index.chunks);
   return summary;
 }
 

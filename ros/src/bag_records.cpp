@@ -51,6 +51,7 @@ bool RecordScanner::loadChunk(const Record& record) {
   const std::string at = " at byte " + std::to_string(record.start);
   if (!ok || size > kMaxChunk) return fail("corrupt chunk header" + at);
   chunk_start_ = file_.pos();
+  chunk_record_ = record.start;
   const std::uint64_t available =
       std::min<std::uint64_t>(record.data_len, file_.size() - chunk_start_);
   chunk_cut_ = available < record.data_len;
@@ -109,6 +110,7 @@ bool RecordScanner::nextInChunk(ScannedMessage& out, const Want& want) {
     if (!ok || it == connections_.end()) continue;  // a message nothing can decode
     out.connection = &it->second;
     out.time = seconds(time);
+    out.time_ns = nanoseconds(time);
     out.data.clear();
     if (want(it->second)) out.data.assign(data, data + data_len);
     return true;
@@ -116,6 +118,23 @@ bool RecordScanner::nextInChunk(ScannedMessage& out, const Want& want) {
   in_chunk_ = false;
   if (chunk_cut_) return fail("truncated at byte " + std::to_string(file_.size()) + " in a chunk");
   return false;
+}
+
+void RecordScanner::addConnections(const std::map<std::uint32_t, Connection>& connections) {
+  for (const auto& [id, c] : connections) connections_.emplace(id, c);
+}
+
+bool RecordScanner::openChunk(std::uint64_t pos) {
+  in_chunk_ = false;
+  Record record;
+  if (!file_.seek(pos) || !file_.readHeader(record)) return false;
+  if (opOf(record.header) != kOpChunk)
+    return fail("the index points to byte " + std::to_string(pos) + ", which is no chunk");
+  return loadChunk(record);
+}
+
+bool RecordScanner::nextInOpenChunk(ScannedMessage& out, const Want& want) {
+  return in_chunk_ && nextInChunk(out, want);
 }
 
 bool RecordScanner::next(ScannedMessage& out, const Want& want) {

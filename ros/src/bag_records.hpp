@@ -16,6 +16,7 @@ namespace lvdot::ros1::detail {
 struct ScannedMessage {
   const Connection* connection = nullptr;
   double time = 0.0;
+  std::uint64_t time_ns = 0;
   std::vector<std::uint8_t> data;  // filled only when the caller wants the connection
 };
 
@@ -31,6 +32,17 @@ class RecordScanner {
   // Where and why the scan stopped early ("" after a clean end).
   const std::string& damage() const { return file_.error(); }
 
+  // Random access by the index: the connections the index declares (a chunk read out of
+  // file order may use one defined in an earlier chunk), then one chunk at a time.
+  void addConnections(const std::map<std::uint32_t, Connection>& connections);
+  const std::map<std::uint32_t, Connection>& connections() const { return connections_; }
+  // Reads the chunk record at file offset `pos`; false at damage (see damage()).
+  bool openChunk(std::uint64_t pos);
+  // The next message of the open chunk; false at its end or at damage.
+  bool nextInOpenChunk(ScannedMessage& out, const Want& want);
+  // File offset of the chunk record the last message came from.
+  std::uint64_t chunkRecord() const { return chunk_record_; }
+
  private:
   bool readTopRecord();
   bool loadChunk(const Record& record);
@@ -41,7 +53,8 @@ class RecordScanner {
   RecordFile file_;
   std::vector<std::uint8_t> chunk_;  // the current chunk's records, uncompressed
   std::size_t chunk_pos_ = 0;
-  std::uint64_t chunk_start_ = 0;  // file offset of the chunk's data
+  std::uint64_t chunk_start_ = 0;   // file offset of the chunk's data
+  std::uint64_t chunk_record_ = 0;  // file offset of the chunk's record
   bool in_chunk_ = false, chunk_cut_ = false;
   std::map<std::uint32_t, Connection> connections_;
 };

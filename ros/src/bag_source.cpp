@@ -1,5 +1,7 @@
 #include "bag_source.hpp"
 
+#include <algorithm>
+
 #include "bag_records.hpp"
 
 namespace lvdot::ros1::detail {
@@ -16,6 +18,7 @@ BagSource::BagSource(const std::string& path) : path_(path) {
 BagSource::~BagSource() = default;
 
 void BagSource::scanSummary() {
+  summary_ = {};
   RecordScanner scanner(path_);  // BagError when it is not a bag at all
   ScannedMessage m;
   std::map<std::string, std::size_t> index;  // topic → position in summary_.topics
@@ -31,7 +34,14 @@ void BagSource::scanSummary() {
     summary_.begin = any ? std::min(summary_.begin, m.time) : m.time;
     summary_.end = any ? std::max(summary_.end, m.time) : m.time;
     any = true;
+    // The chunks' spans, as an index would give them.
+    auto& chunks = summary_.chunks;
+    if (chunks.empty() || chunks.back().pos != scanner.chunkRecord())
+      chunks.push_back({scanner.chunkRecord(), m.time_ns, m.time_ns});
+    chunks.back().start = std::min(chunks.back().start, m.time_ns);
+    chunks.back().end = std::max(chunks.back().end, m.time_ns);
   }
+  summary_.connections = scanner.connections();
   damage_ = scanner.damage();
 }
 
@@ -60,21 +70,61 @@ std::vector<RawMessage> BagSource::first(const std::string& topic, std::size_t m
   return out;  // damage before `want` messages: what came before it
 }
 
+bool BagSource::Later::operator()(const Pending& a, const Pending& b) const {
+  if (a.time != b.time) return a.time > b.time;
+  const std::string& ta = a.message.connection->topic;
+  const std::string& tb = b.message.connection->topic;
+  if (ta != tb) return ta > tb;
+  return a.order > b.order;
+}
+
 void BagSource::stream(const std::vector<std::string>& topics) {
   streamed_ = std::set<std::string>(topics.begin(), topics.end());
   scanner_ = std::make_unique<RecordScanner>(path_);
+  scanner_->addConnections(summary_.connections);
+  // Chunks by first receive time, then file position: a bag written topic by topic has
+  // chunks of all its topics overlapping in time, a recorded one has them in sequence.
+  order_ = summary_.chunks;
+  std::stable_sort(order_.begin(), order_.end(), [](const ChunkSpan& a, const ChunkSpan& b) {
+    return a.start != b.start ? a.start < b.start : a.pos < b.pos;
+  });
+  next_chunk_ = 0;
+  pending_.clear();
+  stream_error_.clear();
+}
+
+void BagSource::loadChunk(const ChunkSpan& chunk) {
+  if (!scanner_->openChunk(chunk.pos)) {
+    stream_error_ = scanner_->damage();
+    return;
+  }
+  ScannedMessage m;
+  const auto wanted = [&](const Connection& c) { return streamed_.count(c.topic) > 0; };
+  while (scanner_->nextInOpenChunk(m, wanted)) {
+    if (!wanted(*m.connection)) continue;
+    pending_.push_back({m.time_ns, loaded_++, keep(*m.connection, m.time, std::move(m.data))});
+    std::push_heap(pending_.begin(), pending_.end(), Later{});
+  }
+  if (!scanner_->damage().empty()) stream_error_ = scanner_->damage();
 }
 
 std::optional<RawMessage> BagSource::next() {
   if (!scanner_) return std::nullopt;
-  ScannedMessage m;
-  const auto wanted = [&](const Connection& c) { return streamed_.count(c.topic) > 0; };
-  while (scanner_->next(m, wanted))
-    if (wanted(*m.connection)) return keep(*m.connection, m.time, std::move(m.data));
-  const std::string damage = scanner_->damage();
-  scanner_.reset();
-  if (!damage.empty()) throw BagError("bag '" + path_ + "': " + damage);
-  return std::nullopt;
+  // Decode every chunk that may hold a message earlier than the earliest one waiting.
+  while (stream_error_.empty() && next_chunk_ < order_.size() &&
+         (pending_.empty() || order_[next_chunk_].start <= pending_.front().time))
+    loadChunk(order_[next_chunk_++]);
+  if (pending_.empty()) {
+    scanner_.reset();
+    // An unindexed bag's damage was found by the first scan, past its last whole chunk.
+    if (stream_error_.empty()) stream_error_ = damage_;
+    if (!stream_error_.empty()) throw BagError("bag '" + path_ + "': " + stream_error_);
+    return std::nullopt;
+  }
+  std::pop_heap(pending_.begin(), pending_.end(), Later{});
+  RawMessage out = std::move(pending_.back().message);
+  pending_.pop_back();
+  return out;
 }
 
 }  // namespace lvdot::ros1::detail

@@ -28,10 +28,18 @@ struct RawMessage {
   std::vector<std::uint8_t> data;          // the serialized message
 };
 
+// A chunk record: where it is and the receive times of its messages (ns).
+struct ChunkSpan {
+  std::uint64_t pos = 0;
+  std::uint64_t start = 0, end = 0;
+};
+
 struct BagSummary {
   std::vector<TopicInfo> topics;           // type and count of each topic's first connection
   std::map<std::string, std::string> md5;  // by topic
   double begin = 0.0, end = 0.0;           // bag time span
+  std::map<std::uint32_t, Connection> connections;  // by the bag's connection id
+  std::vector<ChunkSpan> chunks;                    // in file order
 };
 
 // The summary from the bag's index; throws BagError when rosbag cannot open the bag.
@@ -45,6 +53,7 @@ class BagSource {
   explicit BagSource(const std::string& path);
   ~BagSource();
 
+  const std::string& path() const { return path_; }
   const BagSummary& summary() const { return summary_; }
   bool indexed() const { return indexed_; }
   // Damage found by the first scan of an unindexed bag; with an index, damage shows only
@@ -53,13 +62,30 @@ class BagSource {
 
   // Up to `max` messages of `topic` from the start of the file (small topics, up front).
   std::vector<RawMessage> first(const std::string& topic, std::size_t max);
-  // Starts streaming the given topics from the start, in file order.
+  // Starts streaming the given topics from the start, merged in receive-time order
+  // whatever order the chunks hold: chunks are decoded lazily, in the order of their first
+  // receive time, so memory holds only the chunks that overlap in time.
   void stream(const std::vector<std::string>& topics);
-  // The next streamed message; none at the end; BagError naming the file at damage.
+  // The next streamed message; none at the end; BagError naming the file at damage, once
+  // the messages decoded before it are out.
   std::optional<RawMessage> next();
+  // Streamed messages decoded and waiting (the memory bound, for tests).
+  std::size_t pending() const { return pending_.size(); }
 
  private:
+  // A decoded message waiting for the merge; ordered by receive time, then topic (so the
+  // order does not depend on how the bag interleaves topics), then position in the file.
+  struct Pending {
+    std::uint64_t time = 0;  // ns
+    std::uint64_t order = 0;
+    RawMessage message;
+  };
+  struct Later {
+    bool operator()(const Pending& a, const Pending& b) const;
+  };
+
   void scanSummary();
+  void loadChunk(const ChunkSpan& chunk);
   RawMessage keep(const Connection& connection, double time, std::vector<std::uint8_t> data);
   std::size_t count(const std::string& topic) const;
 
@@ -70,6 +96,11 @@ class BagSource {
   std::map<std::pair<std::string, std::string>, Connection> connections_;  // stable addresses
   std::set<std::string> streamed_;
   std::unique_ptr<RecordScanner> scanner_;
+  std::vector<ChunkSpan> order_;  // chunks by first receive time
+  std::size_t next_chunk_ = 0;
+  std::vector<Pending> pending_;  // a min-heap under Later
+  std::uint64_t loaded_ = 0;      // messages decoded so far, for Pending::order
+  std::string stream_error_;
 };
 
 // ROS deserialization of a message of type M; throws on data too short for it.
