@@ -37,14 +37,48 @@ msg::TransformStamped toTransform(const Pose& pose, const ros::Time& stamp,
 
 }  // namespace
 
+FrameTransform toFrameTransform(const msg::TransformStamped& t, const std::string& topic) {
+  const std::string parent = stripSlash(toStd(t.header.frame_id));
+  const std::string child = stripSlash(toStd(t.child_frame_id));
+  const std::string where = "TFMessage on " + topic + " (" + parent + " -> " + child + ")";
+  if (parent.empty() || child.empty()) throw ConversionError(where + ": empty frame name");
+  return {parent, child, toSeconds(t.header.stamp), toPose(t.transform, where)};
+}
+
+std::vector<FrameTransform> toTransforms(const msg::TFMessage& message, const std::string& topic) {
+  std::vector<FrameTransform> out;
+  for (const msg::TransformStamped& t : message.transforms)
+    out.push_back(toFrameTransform(t, topic));
+  return out;
+}
+
 void StaticTransforms::add(const msg::TFMessage& message, const std::string& topic) {
   for (const msg::TransformStamped& t : message.transforms) {
-    const std::string parent = stripSlash(toStd(t.header.frame_id));
-    const std::string child = stripSlash(toStd(t.child_frame_id));
-    const std::string where = "TFMessage on " + topic + " (" + parent + " -> " + child + ")";
-    if (parent.empty() || child.empty()) throw ConversionError(where + ": empty frame name");
-    add(parent, child, toPose(t.transform, where));
+    const FrameTransform f = toFrameTransform(t, topic);  // the ones before a bad one stay
+    add(f.parent, f.child, f.pose);
   }
+}
+
+std::vector<std::string> StaticTransforms::pathToRoot(const std::string& frame) const {
+  std::vector<std::string> path{stripSlash(frame)};
+  while (path.size() <= edges_.size()) {  // more steps than edges: a cycle
+    const auto it = edges_.find(path.back());
+    if (it == edges_.end()) return path;
+    path.push_back(it->second.parent);
+  }
+  return {stripSlash(frame)};
+}
+
+std::map<std::string, std::pair<std::string, Pose>> StaticTransforms::edges() const {
+  std::map<std::string, std::pair<std::string, Pose>> out;
+  for (const auto& [child, e] : edges_) out.emplace(child, std::pair(e.parent, e.pose));
+  return out;
+}
+
+std::optional<Pose> StaticTransforms::edge(const std::string& child) const {
+  const auto it = edges_.find(stripSlash(child));
+  if (it == edges_.end()) return std::nullopt;
+  return it->second.pose;
 }
 
 void StaticTransforms::add(const std::string& parent, const std::string& child,

@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <limits>
 
 namespace lvdot {
 
@@ -22,7 +23,19 @@ Pose interpolate(const Pose& a, const Pose& b, double alpha) {
   return makePose((1.0 - alpha) * a.translation() + alpha * b.translation(), qa.slerp(alpha, qb));
 }
 
+PoseBuffer PoseBuffer::fixedAt(const Pose& pose) {
+  PoseBuffer buffer;
+  buffer.fixed_ = pose;
+  return buffer;
+}
+
+double PoseBuffer::newest() const {
+  if (fixed_) return std::numeric_limits<double>::infinity();
+  return poses_.empty() ? 0.0 : poses_.back().stamp;
+}
+
 bool PoseBuffer::add(double stamp, const Pose& pose) {
+  if (fixed_) return false;
   if (!std::isfinite(stamp) || !pose.matrix().allFinite()) return false;
   if (!poses_.empty() && stamp <= poses_.back().stamp) return false;
   poses_.push_back({stamp, pose});
@@ -31,6 +44,7 @@ bool PoseBuffer::add(double stamp, const Pose& pose) {
 }
 
 std::optional<Pose> PoseBuffer::at(double stamp, double max_gap) const {
+  if (fixed_) return fixed_;
   if (poses_.empty() || !std::isfinite(stamp)) return std::nullopt;
   const auto after = std::lower_bound(poses_.begin(), poses_.end(), stamp,
                                       [](const StampedPose& p, double t) { return p.stamp < t; });

@@ -25,6 +25,8 @@ struct StampedPose {
 class PoseBuffer {
  public:
   explicit PoseBuffer(double horizon = 5.0) : horizon_(horizon) {}
+  // A sensor that does not move: `pose` at every stamp; add() takes nothing.
+  static PoseBuffer fixedAt(const Pose& pose);
 
   // Adds a pose; returns false (and ignores it) when its stamp is not after the newest.
   bool add(double stamp, const Pose& pose);
@@ -32,13 +34,14 @@ class PoseBuffer {
   // buffered span are answered by the nearest pose if it lies within `max_gap` seconds;
   // otherwise (or between two poses further apart than 2·max_gap) there is no answer.
   std::optional<Pose> at(double stamp, double max_gap) const;
-  bool empty() const { return poses_.empty(); }
-  double newest() const { return poses_.empty() ? 0.0 : poses_.back().stamp; }
+  bool empty() const { return !fixed_ && poses_.empty(); }
+  double newest() const;
   std::size_t size() const { return poses_.size(); }
 
  private:
   double horizon_;
   std::deque<StampedPose> poses_;
+  std::optional<Pose> fixed_;
 };
 
 }  // namespace lvdot

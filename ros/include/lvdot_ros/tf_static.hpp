@@ -4,6 +4,7 @@
 #include <map>
 #include <optional>
 #include <string>
+#include <vector>
 
 #include "lvdot/core/pose.hpp"
 #include "lvdot/core/rig.hpp"
@@ -11,6 +12,19 @@
 #include "lvdot_ros/msgs.hpp"
 
 namespace lvdot::ros1 {
+
+// One transform of a TFMessage: the pose of `child` in `parent` at `stamp`.
+struct FrameTransform {
+  std::string parent, child;
+  double stamp = 0.0;
+  Pose pose = Pose::Identity();
+};
+
+// Every transform of the message, frame names without a leading '/'. Throws
+// ConversionError (naming `topic`) for an empty frame, a non-finite translation or a zero
+// quaternion.
+std::vector<FrameTransform> toTransforms(const msg::TFMessage& message, const std::string& topic);
+FrameTransform toFrameTransform(const msg::TransformStamped& transform, const std::string& topic);
 
 // The static tf tree: each child frame has one parent and the pose of the child in the
 // parent (p_parent = T · p_child). A later transform of the same child replaces the
@@ -25,6 +39,12 @@ class StaticTransforms {
   // The pose of `frame` in `base` (p_base = T · p_frame), composed along the tree through
   // their common ancestor; none when they are not connected. Identity when equal.
   std::optional<Pose> lookup(const std::string& base, const std::string& frame) const;
+  // The frames from `frame` up to the root of its tree, `frame` first.
+  std::vector<std::string> pathToRoot(const std::string& frame) const;
+  // The pose of `child` in its parent, when `child` has one.
+  std::optional<Pose> edge(const std::string& child) const;
+  // Every link: child frame -> (parent frame, pose).
+  std::map<std::string, std::pair<std::string, Pose>> edges() const;
   bool empty() const { return edges_.empty(); }
   std::size_t size() const { return edges_.size(); }
 
