@@ -5,16 +5,29 @@
 #include <filesystem>
 
 #include "bag_setup.hpp"
+#include "lvdot_ros/compressed_image.hpp"
 #include "lvdot_ros/image.hpp"
+#include "lvdot_ros/livox.hpp"
 #include "lvdot_ros/odometry.hpp"
 #include "lvdot_ros/pointcloud.hpp"
 #include "lvdot_ros/reorder_buffer.hpp"
+#include "lvdot_ros/tf_poses.hpp"
 
 namespace lvdot::ros1 {
 
 namespace {
 
-enum class Role { kLidar, kDepth, kColor, kOdometry, kPose };
+enum class Role {
+  kLidar,
+  kLivox,
+  kDepth,
+  kDepthCompressed,
+  kColor,
+  kColorCompressed,
+  kOdometry,
+  kPose,
+  kTf
+};
 
 std::unique_ptr<detail::BagSource> openSource(const std::string& path) {
   std::error_code ec;
@@ -49,6 +62,8 @@ struct BagReader::Impl {
   };
   std::map<std::string, Stream> roles;
   std::map<std::string, TopicCounts> counts;
+  std::map<const detail::Connection*, LivoxDecoder> livox;  // by connection: its definition
+  std::optional<TfPoses> tf;
   ReorderBuffer buffer;
   double begin = 0.0, end = 0.0, now = 0.0;
   bool ended = false, finished = false;
@@ -58,10 +73,13 @@ struct BagReader::Impl {
       : path(p), options(std::move(o)), buffer(options.reorder_window) {}
 
   void accept(const detail::RawMessage& raw);
-  SensorMessage convert(Stream stream, const detail::RawMessage& raw) const;
+  SensorMessage convert(Stream stream, const detail::RawMessage& raw);
+  std::vector<SensorMessage> convertTf(const detail::RawMessage& raw);
+  void countUnused();
+  void countUnreached();
 };
 
-SensorMessage BagReader::Impl::convert(Stream stream, const detail::RawMessage& raw) const {
+SensorMessage BagReader::Impl::convert(Stream stream, const detail::RawMessage& raw) {
   const std::string& topic = raw.connection->topic;
   const auto check = [&](bool same) {
     if (!same) throw ConversionError("message on " + topic + " has another definition (md5)");
@@ -69,10 +87,23 @@ SensorMessage BagReader::Impl::convert(Stream stream, const detail::RawMessage& 
   switch (stream.role) {
     case Role::kLidar:
       check(sameDefinition<msg::PointCloud2>(raw));
-      return toLidarScan(detail::decode<msg::PointCloud2>(raw), topic);
+      return toLidarScan(detail::decode<msg::PointCloud2>(raw), topic /*, options.lidar_times*/);
+    case Role::kLivox: {
+      auto it = livox.find(raw.connection);
+      if (it == livox.end())
+        it = livox.emplace(raw.connection, LivoxDecoder(raw.connection->definition, topic)).first;
+      return it->second.decode(raw.data.data(), raw.data.size(), options.lidar_times);
+    }
     case Role::kDepth: {
       check(sameDefinition<msg::Image>(raw));
       DepthFrame frame = toDepthFrame(detail::decode<msg::Image>(raw), topic, options.depth_scale);
+      frame.camera = stream.camera;
+      return frame;
+    }
+    case Role::kDepthCompressed: {
+      check(sameDefinition<msg::CompressedImage>(raw));
+      DepthFrame frame =
+          toDepthFrame(detail::decode<msg::CompressedImage>(raw), topic, options.depth_scale);
       frame.camera = stream.camera;
       return frame;
     }
@@ -82,14 +113,33 @@ SensorMessage BagReader::Impl::convert(Stream stream, const detail::RawMessage& 
       image.camera = stream.camera;
       return image;
     }
+    case Role::kColorCompressed: {
+      check(sameDefinition<msg::CompressedImage>(raw));
+      ColorImage image = toColorImage(detail::decode<msg::CompressedImage>(raw), topic);
+      image.camera = stream.camera;
+      return image;
+    }
     case Role::kOdometry:
       check(sameDefinition<msg::Odometry>(raw));
       return toOdometry(detail::decode<msg::Odometry>(raw), topic);
     case Role::kPose:
       check(sameDefinition<msg::PoseStamped>(raw));
       return toOdometry(detail::decode<msg::PoseStamped>(raw), topic);
+    case Role::kTf:
+      break;
   }
   throw ConversionError("unknown role");
+}
+
+// A /tf message: the body poses it completes (none when it moves no link of the chain).
+std::vector<SensorMessage> BagReader::Impl::convertTf(const detail::RawMessage& raw) {
+  const std::string& topic = raw.connection->topic;
+  if (!sameDefinition<msg::TFMessage>(raw))
+    throw ConversionError("message on " + topic + " has another definition (md5)");
+  std::vector<SensorMessage> out;
+  for (OdometryMsg& pose : tf->add(toTransforms(detail::decode<msg::TFMessage>(raw), topic)))
+    out.push_back(std::move(pose));
+  return out;
 }
 
 void BagReader::Impl::accept(const detail::RawMessage& raw) {
@@ -101,6 +151,17 @@ void BagReader::Impl::accept(const detail::RawMessage& raw) {
     if (c.first_error.empty()) c.first_error = why;
   };
   try {
+    if (role->second.role == Role::kTf) {
+      // A /tf message is read when it decodes, late when a pose it completes came too late,
+      // invalid when the chain had a gap at its stamp.
+      const long gaps = tf->gaps();
+      bool late = false;
+      for (SensorMessage& pose : convertTf(raw))
+        late = !buffer.push(std::move(pose), raw.bag_time) || late;
+      if (tf->gaps() > gaps) return invalid(raw.connection->topic + ": " + tf->firstGap());
+      ++(late ? c.late : c.read);
+      return;
+    }
     SensorMessage message = convert(role->second, raw);
     if (stampOf(message) <= 0.0) return invalid("message on " + role->first + " has no stamp");
     if (buffer.push(std::move(message), raw.bag_time))
@@ -112,6 +173,38 @@ void BagReader::Impl::accept(const detail::RawMessage& raw) {
   }
 }
 
+// Topics the run does not stream: every message skipped, with the reason.
+void BagReader::Impl::countUnused() {
+  std::map<std::string, std::string> setup;  // topics read up front for the rig
+  setup[options.tf_static] = "read up front for the extrinsics";
+  for (const CameraConfig& camera : options.rig.cameras) {
+    setup[camera.topics.depth_info] = "read up front for the intrinsics";
+    setup[camera.topics.color_info] = "read up front for the intrinsics";
+  }
+  for (const TopicInfo& t : topics) {
+    if (roles.count(t.topic)) continue;
+    TopicCounts& c = counts[t.topic];
+    c.unused = static_cast<long>(t.messages);
+    const auto it = setup.find(t.topic);
+    if (it != setup.end())
+      c.unused_reason = it->second;
+    else if (t.topic == options.topics.tf)
+      c.unused_reason = "the body poses come from " + (plan.odom.empty() ? "--static" : plan.odom);
+    else
+      c.unused_reason = "not an input of this run";
+  }
+}
+
+// Past damage, a streamed topic's messages that were never reached.
+void BagReader::Impl::countUnreached() {
+  for (const TopicInfo& t : topics) {
+    if (!roles.count(t.topic)) continue;
+    TopicCounts& c = counts[t.topic];
+    const long seen = c.read + c.late + c.invalid;
+    c.unreached = std::max(0L, static_cast<long>(t.messages) - seen);
+  }
+}
+
 BagReader::BagReader(const std::string& path, BagReaderOptions options)
     : impl_(std::make_unique<Impl>(path, std::move(options))) {
   Impl& s = *impl_;
@@ -119,13 +212,22 @@ BagReader::BagReader(const std::string& path, BagReaderOptions options)
   s.topics = s.source->summary().topics;
   s.plan = detail::planTopics(*s.source, s.options, path);
   s.rig = detail::readRig(*s.source, s.plan, s.options);
-  if (s.plan.lidar) s.roles[s.options.topics.lidar] = {Role::kLidar};
+  if (s.plan.lidar)
+    s.roles[s.options.topics.lidar] = {s.plan.lidar_livox ? Role::kLivox : Role::kLidar};
   for (std::size_t i = 0; i < s.plan.cameras.size(); ++i) {
-    const CameraTopics& t = s.options.rig.cameras[i].topics;
-    if (s.plan.cameras[i].depth) s.roles[t.depth] = {Role::kDepth, static_cast<int>(i)};
-    if (s.plan.cameras[i].color) s.roles[t.color] = {Role::kColor, static_cast<int>(i)};
+    const detail::CameraPlan& p = s.plan.cameras[i];
+    const int camera = static_cast<int>(i);
+    if (p.depth)
+      s.roles[p.depth.topic] = {p.depth.compressed ? Role::kDepthCompressed : Role::kDepth, camera};
+    if (p.color)
+      s.roles[p.color.topic] = {p.color.compressed ? Role::kColorCompressed : Role::kColor, camera};
   }
-  s.roles[s.plan.odom] = {s.plan.odom_is_pose ? Role::kPose : Role::kOdometry};
+  if (s.plan.pose == detail::PoseStream::kOdometry) s.roles[s.plan.odom] = {Role::kOdometry};
+  if (s.plan.pose == detail::PoseStream::kPose) s.roles[s.plan.odom] = {Role::kPose};
+  if (s.plan.pose == detail::PoseStream::kTf) {
+    s.roles[s.plan.odom] = {Role::kTf};
+    s.tf.emplace(*s.rig.chain, s.options.tf_max_gap);
+  }
   std::vector<std::string> streamed;
   for (const auto& [topic, role] : s.roles) {
     streamed.push_back(topic);
@@ -134,6 +236,7 @@ BagReader::BagReader(const std::string& path, BagReaderOptions options)
   s.begin = s.source->summary().begin;
   s.end = s.source->summary().end;
   s.now = s.begin;
+  s.countUnused();
   s.source->stream(streamed);
 }
 
@@ -162,6 +265,7 @@ std::optional<SensorMessage> BagReader::next() {
     s.accept(*raw);
   }
   s.finished = true;
+  s.countUnreached();
   if (s.error) {
     const std::string error = *s.error;
     s.error.reset();
@@ -190,20 +294,54 @@ bool BagReader::hasLidar() const {
 }
 bool BagReader::hasDepth() const {
   const auto& c = impl_->plan.cameras;
-  return std::any_of(c.begin(), c.end(), [](const detail::CameraPlan& p) { return p.depth; });
+  return std::any_of(c.begin(), c.end(), [](const detail::CameraPlan& p) { return bool(p.depth); });
 }
 bool BagReader::hasColor() const {
   const auto& c = impl_->plan.cameras;
-  return std::any_of(c.begin(), c.end(), [](const detail::CameraPlan& p) { return p.color; });
+  return std::any_of(c.begin(), c.end(), [](const detail::CameraPlan& p) { return bool(p.color); });
 }
 bool BagReader::hasDepth(std::size_t camera) const {
-  return camera < impl_->plan.cameras.size() && impl_->plan.cameras[camera].depth;
+  return camera < impl_->plan.cameras.size() && bool(impl_->plan.cameras[camera].depth);
 }
 bool BagReader::hasColor(std::size_t camera) const {
-  return camera < impl_->plan.cameras.size() && impl_->plan.cameras[camera].color;
+  return camera < impl_->plan.cameras.size() && bool(impl_->plan.cameras[camera].color);
 }
 const std::string& BagReader::odometryTopic() const {
   return impl_->plan.odom;
+}
+const std::string& BagReader::lidarTopic() const {
+  return impl_->options.topics.lidar;
+}
+
+StreamRole BagReader::roleOf(const std::string& topic) const {
+  const auto it = impl_->roles.find(topic);
+  if (it == impl_->roles.end()) return StreamRole::kNone;
+  switch (it->second.role) {
+    case Role::kLidar:
+    case Role::kLivox:
+      return StreamRole::kLidar;
+    case Role::kDepth:
+    case Role::kDepthCompressed:
+      return StreamRole::kDepth;
+    case Role::kColor:
+    case Role::kColorCompressed:
+      return StreamRole::kColor;
+    default:
+      return StreamRole::kPose;
+  }
+}
+
+PoseSource BagReader::poseSource() const {
+  switch (impl_->plan.pose) {
+    case detail::PoseStream::kOdometry:
+    case detail::PoseStream::kPose:
+      return PoseSource::kOdometry;
+    case detail::PoseStream::kTf:
+      return PoseSource::kTf;
+    case detail::PoseStream::kStatic:
+      break;
+  }
+  return PoseSource::kStatic;
 }
 const std::map<std::string, TopicCounts>& BagReader::counts() const {
   return impl_->counts;

@@ -1,6 +1,9 @@
 // The rig of a bag, read before its first sensor message: intrinsics from the first
 // usable camera_info, extrinsics from /tf_static along the chain body → sensor frame, the
 // configuration for the rest. Sensor frame names come from the messages themselves.
+#include <map>
+#include <set>
+
 #include "bag_setup.hpp"
 #include "lvdot_ros/camera_info.hpp"
 #include "lvdot_ros/tf_static.hpp"
@@ -10,6 +13,9 @@ namespace lvdot::ros1::detail {
 namespace {
 
 constexpr std::size_t kMaxStaticMessages = 1000;  // /tf_static is latched: a few per publisher
+// The first /tf messages give the tree's shape (which links exist, which never move):
+// a few seconds of a 50-100 Hz tf stream.
+constexpr std::size_t kTfShapeMessages = 500;
 
 // The first message of `topic`, if there is one and it decodes.
 template <typename M>
@@ -24,6 +30,12 @@ std::optional<M> firstMessage(BagSource& source, const std::string& topic, BagRi
   return std::nullopt;
 }
 
+// Every stamped message starts with a std_msgs/Header: the frame of any of them.
+std::string firstFrame(BagSource& source, const std::string& topic, BagRig& out) {
+  const auto header = firstMessage<msg::Header>(source, topic, out);
+  return header ? toStd(header->frame_id) : "";
+}
+
 std::string pick(const std::string& option, const std::string& from_bag,
                  const std::string& fallback = "") {
   if (!option.empty()) return option;
@@ -31,15 +43,41 @@ std::string pick(const std::string& option, const std::string& from_bag,
   return frame.empty() ? fallback : frame;
 }
 
+// The first /tf transforms (skipping undecodable messages, with a warning).
+std::vector<FrameTransform> readTfShape(BagSource& source, const TopicPlan& plan,
+                                        const std::string& topic, BagRig& out) {
+  std::vector<FrameTransform> seen;
+  if (!plan.tf) return seen;
+  for (const RawMessage& raw : source.first(topic, kTfShapeMessages)) {
+    try {
+      for (FrameTransform& t : toTransforms(decode<msg::TFMessage>(raw), topic))
+        seen.push_back(std::move(t));
+    } catch (const std::exception& e) {
+      out.warnings.push_back(std::string("skipped a ") + topic + " message: " + e.what());
+    }
+  }
+  return seen;
+}
+
 void readBodyFrames(BagSource& source, const TopicPlan& plan, const BagReaderOptions& o,
+                    const StaticTransforms& fixed, const std::vector<FrameTransform>& tf,
                     BagRig& out) {
   std::string world, body;
-  if (plan.odom_is_pose) {
-    if (auto m = firstMessage<msg::PoseStamped>(source, plan.odom, out))
+  if (plan.pose == PoseStream::kPose) {
+    world = firstFrame(source, plan.odom, out);
+  } else if (plan.pose == PoseStream::kOdometry) {
+    if (auto m = firstMessage<msg::Odometry>(source, plan.odom, out)) {
       world = toStd(m->header.frame_id);
-  } else if (auto m = firstMessage<msg::Odometry>(source, plan.odom, out)) {
-    world = toStd(m->header.frame_id);
-    body = toStd(m->child_frame_id);
+      body = toStd(m->child_frame_id);
+    }
+  } else if (plan.pose == PoseStream::kTf) {
+    body = pick(o.frames.body, o.body_frame);
+    try {
+      out.chain = findChain(stripSlash(o.tf_world_frame), body, fixed, tf);
+    } catch (const ConversionError& e) {
+      throw BagError("bag '" + source.path() + "': " + plan.odom + ": " + e.what());
+    }
+    world = out.chain->world();
   }
   out.frames.world = pick(o.frames.world, world, "map");
   out.frames.body = pick(o.frames.body, body, "base_link");
@@ -65,8 +103,7 @@ CameraRead readCamera(BagSource& source, bool has_info, const std::string& info_
     }
   }
   if (stripSlash(read.frame).empty() && has_image)
-    if (auto image = firstMessage<msg::Image>(source, image_topic, out))
-      read.frame = toStd(image->header.frame_id);
+    read.frame = firstFrame(source, image_topic, out);
   return read;
 }
 
@@ -82,6 +119,18 @@ StaticTransforms readStatic(BagSource& source, const TopicPlan& plan, const std:
     }
   }
   return tf;
+}
+
+// The /tf links whose samples never change, added to `tf` where it has no such link.
+void addFixedLinks(StaticTransforms& tf, const std::vector<FrameTransform>& seen) {
+  std::map<std::string, const FrameTransform*> first;
+  std::set<std::string> moving;
+  for (const FrameTransform& t : seen) {
+    const auto [it, added] = first.emplace(t.child, &t);
+    if (!added && !it->second->pose.isApprox(t.pose, 1e-9)) moving.insert(t.child);
+  }
+  for (const auto& [child, t] : first)
+    if (!moving.count(child) && !tf.edge(child)) tf.add(t->parent, child, t->pose);
 }
 
 void extrinsics(const StaticTransforms& tf, const std::string& body, const std::string& frame,
@@ -105,11 +154,13 @@ void readCameraStreams(BagSource& source, const TopicPlan& plan, const BagReader
   CameraSources& from = out.sources.cameras[i];
   const CameraFrames given = i < o.frames.cameras.size() ? o.frames.cameras[i] : CameraFrames{};
   CameraFrames& frames = out.frames.cameras[i];
-  const CameraRead depth = readCamera(source, p.depth_info, t.depth_info, p.depth, t.depth, out);
+  const CameraRead depth =
+      readCamera(source, p.depth_info, t.depth_info, bool(p.depth), p.depth.topic, out);
   if (depth.camera) rig.depth = *depth.camera;
   from.depth_intrinsics = depth.camera.has_value();
   frames.depth = pick(given.depth, depth.frame);
-  const CameraRead color = readCamera(source, p.color_info, t.color_info, p.color, t.color, out);
+  const CameraRead color =
+      readCamera(source, p.color_info, t.color_info, bool(p.color), p.color.topic, out);
   if (color.camera) rig.color = *color.camera;
   from.color_intrinsics = color.camera.has_value();
   frames.color = pick(given.color, color.frame);
@@ -132,18 +183,20 @@ void warnSharedFrames(BagRig& out) {
 BagRig readRig(BagSource& source, const TopicPlan& plan, const BagReaderOptions& o) {
   BagRig out;
   out.rig = o.rig.toRig();
-  readBodyFrames(source, plan, o, out);
+  StaticTransforms tf = readStatic(source, plan, o.tf_static, out);
+  const std::vector<FrameTransform> tf_shape = readTfShape(source, plan, o.topics.tf, out);
+  readBodyFrames(source, plan, o, tf, tf_shape, out);
+  // Transforms on /tf that never change (some drivers publish their mounts there) serve
+  // as extrinsics where /tf_static has none.
+  addFixedLinks(tf, tf_shape);
   std::string lidar_frame;
-  if (plan.lidar && o.frames.lidar.empty())
-    if (auto cloud = firstMessage<msg::PointCloud2>(source, o.topics.lidar, out))
-      lidar_frame = toStd(cloud->header.frame_id);
+  if (plan.lidar && o.frames.lidar.empty()) lidar_frame = firstFrame(source, o.topics.lidar, out);
   out.frames.lidar = pick(o.frames.lidar, lidar_frame);
   const std::size_t cameras = out.rig.cameras.size();
   out.sources.cameras.resize(cameras);
   out.frames.cameras.resize(cameras);
   for (std::size_t i = 0; i < cameras; ++i) readCameraStreams(source, plan, o, i, out);
   warnSharedFrames(out);
-  const StaticTransforms tf = readStatic(source, plan, o.tf_static, out);
   const std::string& body = out.frames.body;
   extrinsics(tf, body, out.frames.lidar, o.tf_static, out.rig.body_to_lidar,
              out.sources.lidar_extrinsics, out);

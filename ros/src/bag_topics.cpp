@@ -3,8 +3,18 @@
 #include <sstream>
 
 #include "bag_setup.hpp"
+#include "lvdot_ros/livox.hpp"
 
 namespace lvdot::ros1 {
+
+PoseSource parsePoseSource(const std::string& name) {
+  if (name == "auto") return PoseSource::kAuto;
+  if (name == "odometry") return PoseSource::kOdometry;
+  if (name == "tf") return PoseSource::kTf;
+  if (name == "static") return PoseSource::kStatic;
+  throw std::invalid_argument("unknown pose source '" + name +
+                              "' (expected auto, odometry, tf or static)");
+}
 
 std::string describeTopics(const std::vector<TopicInfo>& topics) {
   if (topics.empty()) return "  (no topics)\n";
@@ -49,7 +59,6 @@ class Checker {
                    describeTopics(summary_.topics));
   }
 
- private:
   const TopicInfo* find(const std::string& topic) const {
     if (topic.empty()) return nullptr;
     for (const TopicInfo& t : summary_.topics)
@@ -61,6 +70,67 @@ class Checker {
   std::string path_;
 };
 
+// The LiDAR topic: sensor_msgs/PointCloud2, or a Livox driver's CustomMsg.
+bool planLidar(const Checker& check, Use use, const std::string& topic, TopicPlan& plan) {
+  if (use == Use::kIgnore) return false;
+  const TopicInfo* info = check.find(topic);
+  if (info && isLivoxCustomMsg(info->type)) {
+    plan.lidar_livox = true;
+    return true;
+  }
+  if (info) return check.present<msg::PointCloud2>(topic);  // throws for another type
+  if (use == Use::kRequire)
+    check.missing("no LiDAR topic '" + topic + "' (" + typeOf<msg::PointCloud2>() +
+                  " or livox_ros_driver(2)/CustomMsg)");
+  return false;
+}
+
+// An image topic T, else its compressed form T + `suffix`.
+ImagePlan planImage(const Checker& check, Use use, const std::string& name,
+                    const std::string& topic, const std::string& suffix) {
+  if (use == Use::kIgnore) return {};
+  if (check.present<msg::Image>(topic)) return {topic, false};
+  if (check.present<msg::CompressedImage>(topic + suffix)) return {topic + suffix, true};
+  if (use == Use::kRequire)
+    check.missing("no " + name + " topic '" + topic + "' (" + typeOf<msg::Image>() + "), nor '" +
+                  topic + suffix + "' (" + typeOf<msg::CompressedImage>() + ")");
+  return {};
+}
+
+// Where the body pose comes from, by PoseSource.
+void planPose(const Checker& check, const BagReaderOptions& options, TopicPlan& plan) {
+  const TopicsConfig& t = options.topics;
+  const PoseSource source = options.pose_source;
+  if (source == PoseSource::kStatic) {
+    plan.pose = PoseStream::kStatic;
+    return;
+  }
+  if (source != PoseSource::kTf) {
+    if (check.present<msg::Odometry>(t.odom)) {
+      plan.odom = t.odom;
+      plan.pose = PoseStream::kOdometry;
+      return;
+    }
+    if (check.present<msg::PoseStamped>(t.pose)) {
+      plan.odom = t.pose;
+      plan.pose = PoseStream::kPose;
+      return;
+    }
+  }
+  if (source != PoseSource::kOdometry && plan.tf) {
+    plan.odom = t.tf;
+    plan.pose = PoseStream::kTf;
+    return;
+  }
+  const std::string odom = "'" + t.odom + "' (" + typeOf<msg::Odometry>() + ") nor '" + t.pose +
+                           "' (" + typeOf<msg::PoseStamped>() + ")";
+  const std::string tf = "'" + t.tf + "' (" + typeOf<msg::TFMessage>() + ")";
+  const std::string hint = " (for a sensor that does not move: --static)";
+  if (source == PoseSource::kOdometry) check.missing("no odometry: neither " + odom + hint);
+  if (source == PoseSource::kTf) check.missing("no body poses: no " + tf + hint);
+  check.missing("no body poses: neither " + odom + " nor " + tf + hint);
+}
+
 }  // namespace
 
 TopicPlan planTopics(const BagSource& source, const BagReaderOptions& options,
@@ -68,15 +138,7 @@ TopicPlan planTopics(const BagSource& source, const BagReaderOptions& options,
   const Checker check(source, path);
   const TopicsConfig& t = options.topics;
   TopicPlan plan;
-  const auto use = [&](Use u, const std::string& name, const std::string& topic, auto tag) {
-    using M = decltype(tag);
-    if (u == Use::kIgnore) return false;
-    if (check.present<M>(topic)) return true;
-    if (u == Use::kRequire)
-      check.missing("no " + name + " topic '" + topic + "' (" + typeOf<M>() + ")");
-    return false;
-  };
-  plan.lidar = use(options.lidar, "LiDAR", t.lidar, msg::PointCloud2{});
+  plan.lidar = planLidar(check, options.lidar, t.lidar, plan);
   std::map<std::string, std::string> stream_of;  // a topic read for two streams is an error
   for (const CameraConfig& camera : options.rig.cameras) {
     const CameraTopics& c = camera.topics;
@@ -89,22 +151,15 @@ TopicPlan planTopics(const BagSource& source, const BagReaderOptions& options,
     }
     const std::string name = "camera '" + camera.name + "' ";
     CameraPlan p;
-    p.depth = use(options.depth, name + "depth", c.depth, msg::Image{});
-    p.color = use(options.color, name + "color", c.color, msg::Image{});
+    p.depth = planImage(check, options.depth, name + "depth", c.depth, "/compressedDepth");
+    p.color = planImage(check, options.color, name + "color", c.color, "/compressed");
     p.depth_info = check.present<msg::CameraInfo>(c.depth_info);
     p.color_info = check.present<msg::CameraInfo>(c.color_info);
     plan.cameras.push_back(p);
   }
   plan.tf_static = check.present<msg::TFMessage>(options.tf_static);
-  if (check.present<msg::Odometry>(t.odom)) {
-    plan.odom = t.odom;
-  } else if (check.present<msg::PoseStamped>(t.pose)) {
-    plan.odom = t.pose;
-    plan.odom_is_pose = true;
-  } else {
-    check.missing("no odometry: neither '" + t.odom + "' (" + typeOf<msg::Odometry>() + ") nor '" +
-                  t.pose + "' (" + typeOf<msg::PoseStamped>() + ")");
-  }
+  plan.tf = check.present<msg::TFMessage>(t.tf);
+  planPose(check, options, plan);
   return plan;
 }
 

@@ -14,11 +14,19 @@
 #include "lvdot/depth/depth_image.hpp"
 #include "lvdot_ros/frames.hpp"
 #include "lvdot_ros/msgs.hpp"
+#include "lvdot_ros/point_times.hpp"
 
 namespace lvdot::ros1 {
 
 // What to do with a sensor topic: skip it, use it when the bag has it, or fail without it.
 enum class Use { kIgnore, kIfPresent, kRequire };
+
+// Where the body pose comes from (PipelineConfig::pose_source): the odometry topic (else
+// the pose topic), the /tf chain, none (a sensor that does not move: the pipeline is given
+// a fixed pose), or the first of odometry and /tf the bag has.
+enum class PoseSource { kAuto, kOdometry, kTf, kStatic };
+// "auto", "odometry", "tf", "static"; throws std::invalid_argument for anything else.
+PoseSource parsePoseSource(const std::string& name);
 
 struct BagReaderOptions {
   TopicsConfig topics;
@@ -30,6 +38,11 @@ struct BagReaderOptions {
   Use lidar = Use::kIfPresent, depth = Use::kIfPresent, color = Use::kIfPresent;
   double reorder_window = 0.5;  // s of bag time a message waits for earlier-stamped ones
   double depth_scale = kDefaultDepthScale;  // metres per unit of a 16UC1 depth image
+  PoseSource pose_source = PoseSource::kAuto;
+  std::string body_frame = "base_link";  // the body's tf frame (poses from /tf)
+  std::string tf_world_frame;            // "" = the root of the tf tree above body_frame
+  double tf_max_gap = 1.0;               // s, a /tf link sampled further apart is a gap
+  PointTimeOptions lidar_times;          // how the LiDAR's per-point time fields read
 };
 
 struct TopicInfo {
@@ -37,11 +50,16 @@ struct TopicInfo {
   std::size_t messages = 0;
 };
 
-// Per topic: messages delivered, and skipped because their stamp came more than the
-// reorder window late, or because they could not be converted (first reason kept).
+// What a streamed topic carries.
+enum class StreamRole { kNone, kLidar, kDepth, kColor, kPose };
+
+// Per topic of the bag, every message accounted for: delivered (read); skipped because
+// its stamp came more than the reorder window late, because it could not be converted
+// (first reason kept), or because the run does not use the topic (with the reason); or
+// never reached, past damage in the bag.
 struct TopicCounts {
-  long read = 0, late = 0, invalid = 0;
-  std::string first_error;
+  long read = 0, late = 0, invalid = 0, unused = 0, unreached = 0;
+  std::string first_error, unused_reason;
 };
 
 // Which parts of rig() the bag provided (the others come from BagReaderOptions::rig).
@@ -85,7 +103,12 @@ class BagReader {
   bool hasColor() const;
   bool hasDepth(std::size_t camera) const;
   bool hasColor(std::size_t camera) const;
-  const std::string& odometryTopic() const;  // the odom or the pose topic
+  // The odom, pose or tf topic the body pose comes from ("" with PoseSource::kStatic).
+  const std::string& odometryTopic() const;
+  PoseSource poseSource() const;  // as resolved (never kAuto)
+  const std::string& lidarTopic() const;
+  StreamRole roleOf(const std::string& topic) const;  // kNone: not streamed
+  // Every topic of the bag; complete once next() has returned none (or thrown).
   const std::map<std::string, TopicCounts>& counts() const;
   // Oddities that did not stop reading (an unusable camera_info or transform, …).
   const std::vector<std::string>& warnings() const;
