@@ -6,6 +6,7 @@
 #include <memory>
 #include <nlohmann/json.hpp>
 
+#include "bag_accounting.hpp"
 #include "commands.hpp"
 #include "lvdot/color/yolo_detector.hpp"
 #include "lvdot/io/config_yaml.hpp"
@@ -26,28 +27,18 @@ ros1::BagReaderOptions readerOptions(const Config& config, Mode mode, bool repla
   ros1::BagReaderOptions o;
   o.topics = config.topics;
   o.rig = config.rig;
+  o.pose_source = ros1::parsePoseSource(config.pipeline.pose_source);
+  o.body_frame = config.pipeline.body_frame;
+  o.tf_world_frame = config.pipeline.tf_world_frame;
+  if (o.pose_source == ros1::PoseSource::kStatic) o.frames.world = config.pipeline.world_frame;
+  o.lidar_times.field = config.lidar.time_field;
+  o.lidar_times.stamp_at_end = config.lidar.stamp_at == "end";
   using ros1::Use;
   o.lidar = mode == Mode::kCamera ? Use::kIgnore : Use::kRequire;
   o.depth = mode == Mode::kLidar ? Use::kIgnore
                                  : (mode == Mode::kCamera ? Use::kRequire : Use::kIfPresent);
   o.color = mode == Mode::kLidar || replay_2d ? Use::kIgnore : Use::kIfPresent;
   return o;
-}
-
-nlohmann::json topicsJson(const ros1::BagReader& reader) {
-  nlohmann::json out = nlohmann::json::array();
-  for (const ros1::TopicInfo& t : reader.topics()) {
-    nlohmann::json j{{"topic", t.topic}, {"type", t.type}, {"messages", t.messages}};
-    const auto it = reader.counts().find(t.topic);
-    if (it != reader.counts().end()) {
-      j["read"] = it->second.read;
-      j["skipped_late"] = it->second.late;
-      j["skipped_invalid"] = it->second.invalid;
-      if (!it->second.first_error.empty()) j["first_error"] = it->second.first_error;
-    }
-    out.push_back(j);
-  }
-  return out;
 }
 
 // The color stage for a bag with color images: YOLO, or off with one warning.
@@ -88,16 +79,20 @@ std::vector<std::array<int, 2>> colorSizes(const SensorRig& rig) {
 
 struct BagRun {
   long frames = 0;
+  double read_seconds = 0.0;  // reading and decoding the bag (on the prefetch thread)
   double first_stamp = 0.0, last_stamp = 0.0;
   std::string error;
 };
 
 int runBag(const RunOptions& o) {
   Config config = o.config.empty() ? Config{} : loadConfig(o.config);
+  if (o.fixed) config.pipeline.pose_source = "static";
   const Mode mode = parseMode(o.mode);
   const bool replay_2d = !o.det2d.empty();
   ros1::BagReader reader(o.bag, readerOptions(config, mode, replay_2d));
   config.rig.update(reader.rig());
+  // Output frames are in the world the poses were given in.
+  config.pipeline.world_frame = reader.frames().world;
   for (const std::string& w : reader.warnings()) std::cerr << "lvdot run: warning: " << w << "\n";
   if (!reader.damage().empty())
     std::cerr << "lvdot run: warning: " << o.bag << ": " << reader.damage() << "\n";
@@ -119,14 +114,19 @@ int runBag(const RunOptions& o) {
   };
   const auto wall_start = std::chrono::steady_clock::now();
   Progress progress;
+  StreamSpans spans;
   std::size_t next_2d = 0;
   bool first = true;
   try {
     // The bag is read and decoded on a second thread; progress travels with each message.
     using Item = std::pair<SensorMessage, double>;
+    // Its time is summed on that thread and read once the thread has ended.
     Prefetch<Item> messages(
-        [&reader]() -> std::optional<Item> {
+        [&reader, &run]() -> std::optional<Item> {
+          const auto start = std::chrono::steady_clock::now();
           auto m = reader.next();
+          run.read_seconds +=
+              std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
           if (!m) return std::nullopt;
           return Item{std::move(*m), reader.progress()};
         },
@@ -137,6 +137,7 @@ int runBag(const RunOptions& o) {
       // Replayed 2D boxes join the bag's stream in stamp order.
       while (next_2d < det2d.frames.size() && det2d.frames[next_2d].stamp <= stamp)
         take(pipeline.process(det2d.frames[next_2d++]));
+      spans.add(*msg);
       try {
         take(pipeline.process(*msg));
       } catch (const std::invalid_argument& e) {  // e.g. an image that does not fit its camera
@@ -155,6 +156,10 @@ int runBag(const RunOptions& o) {
   while (next_2d < det2d.frames.size()) take(pipeline.process(det2d.frames[next_2d++]));
   take(pipeline.flush());
   progress.finish();
+  warnSkipped(reader, pipeline.counters(), std::cerr);
+  if (run.error.empty())
+    if (auto missing = missingStream(reader, mode, pipeline.counters(), spans))
+      run.error = o.bag + ": " + *missing;
   const double wall =
       std::chrono::duration<double>(std::chrono::steady_clock::now() - wall_start).count();
   const double span = run.last_stamp - run.first_stamp;
@@ -165,10 +170,16 @@ int runBag(const RunOptions& o) {
       {"mode", toString(mode)},
       {"topics", topicsJson(reader)},
       {"odometry_topic", reader.odometryTopic()},
+      {"pose_source", config.pipeline.pose_source},
+      {"frames",
+       {{"world", reader.frames().world},
+        {"body", reader.frames().body},
+        {"lidar", reader.frames().lidar}}},
       {"pipeline", toJson(pipeline.counters())},
       {"frames_out", run.frames},
       {"bag_seconds", span},
       {"wall_seconds", wall},
+      {"read_seconds", run.read_seconds},
       {"realtime_factor", wall > 0 ? span / wall : 0.0},
       {"error", run.error.empty() ? nlohmann::json() : nlohmann::json(run.error)}};
   if (replay_2d)
@@ -178,7 +189,9 @@ int runBag(const RunOptions& o) {
   const PipelineCounters& c = pipeline.counters();
   std::cout << "lvdot run: " << o.bag << ", mode " << toString(mode) << ", " << span
             << " s of bag in " << wall << " s (" << (wall > 0 ? span / wall : 0.0)
-            << "x real time)\n"
+            << "x real time); reading and decoding the bag " << run.read_seconds << " s ("
+            << (wall > 0 ? 100.0 * run.read_seconds / wall : 0.0)
+            << " % of it, on a second thread)\n"
             << "input: " << c.scans << " LiDAR scans (" << c.scans_processed << " processed), "
             << c.depth_frames << " depth frames (" << c.depth_processed << " processed), "
             << c.boxes_processed << " frames of 2D boxes, " << c.odometry << " odometry\n"
@@ -202,6 +215,9 @@ Command addRunCommand(CLI::App& app) {
   app.add_option("--det2d", o->det2d, "2D boxes of an outside detector (det2d.jsonl)");
   app.add_option("--det3d", o->det3d, "3D boxes of an outside detector: track them alone");
   app.add_option("--out", o->out, "output folder")->capture_default_str();
+  app.add_flag("--static", o->fixed,
+               "the sensors do not move: the body pose is pipeline.static_pose (identity) at "
+               "every stamp, no odometry needed");
   return [o] {
     if (!o->det3d.empty()) return runDet3d(*o);
     if (o->bag.empty()) throw std::invalid_argument("run: give --bag FILE or --det3d FILE");

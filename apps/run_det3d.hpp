@@ -8,6 +8,7 @@ struct RunOptions {
   std::string bag, config, det2d, det3d;
   std::string mode = "fused";
   std::string out = "lvdot-run";
+  bool fixed = false;  // --static: the sensors do not move
 };
 
 // Tracks the boxes of det3d.jsonl (FORMATS.md §3). Boxes in the world frame are used as
