@@ -1,6 +1,7 @@
 // lvdot_node: LV-DOT on live ROS1 topics. Private parameters: ~config (YAML file read over
 // the defaults; "" for the defaults), ~mode (fused | lidar | camera), ~det2d (det2d.jsonl
-// of an outside 2D detector, replayed in stamp order), ~reorder_window (s).
+// of an outside 2D detector, replayed in stamp order), ~reorder_window (s), ~static (true:
+// the sensors do not move, as pipeline.pose_source: static).
 // On SIGINT/SIGTERM it processes what it still holds, publishes it and logs its timings.
 #include <ros/callback_queue.h>
 #include <ros/ros.h>
@@ -28,6 +29,9 @@ lvdot::ros1::NodeOptions readOptions(ros::NodeHandle& pnh) {
   pnh.param<std::string>("det2d", o.det2d, "");
   pnh.param("reorder_window", o.reorder_window, o.reorder_window);
   o.config = config.empty() ? lvdot::Config{} : lvdot::loadConfig(config);
+  bool fixed = false;
+  pnh.param("static", fixed, false);
+  if (fixed) o.config.pipeline.pose_source = "static";
   o.mode = lvdot::parseMode(mode);
   if (!o.det2d.empty() && !std::ifstream(o.det2d))
     throw std::runtime_error("~det2d: cannot open " + o.det2d);

@@ -38,15 +38,18 @@ LvdotNode::LvdotNode(ros::NodeHandle& nh, NodeOptions options)
     if (options_.det2d.empty())  // replayed boxes replace the color detector
       subscribe<msg::Image>(nh, c.color, kImageQueue, [this, i](const auto& m) { onColor(m, i); });
   }
-  subs_.push_back(nh.subscribe(t.odom, kOdomQueue, &LvdotNode::onOdom, this, hints));
-  subs_.push_back(nh.subscribe(t.pose, kOdomQueue, &LvdotNode::onPose, this, hints));
+  const bool moving = options_.config.pipeline.pose_source != "static";
+  if (moving) {
+    subs_.push_back(nh.subscribe(t.odom, kOdomQueue, &LvdotNode::onOdom, this, hints));
+    subs_.push_back(nh.subscribe(t.pose, kOdomQueue, &LvdotNode::onPose, this, hints));
+  }
   subs_.push_back(nh.subscribe("/tf_static", 10, &LvdotNode::onStatic, this, hints));
   obstacles_pub_ = nh.advertise<msg::ObstacleArray>("/lvdot/obstacles", 100);
   markers_pub_ = nh.advertise<msg::MarkerArray>("/lvdot/markers", 10);
   debug_pub_ = nh.advertise<msg::MarkerArray>("/lvdot/debug_markers", 10);
   query_srv_ = nh.advertiseService("/lvdot/get_dynamic_obstacles", &LvdotNode::onQuery, this);
   ROS_INFO("lvdot_node: mode %s, lidar %s, %zu camera(s), odom %s%s%s", toString(mode).c_str(),
-           t.lidar.c_str(), cameras.size(), t.odom.c_str(),
+           t.lidar.c_str(), cameras.size(), moving ? t.odom.c_str() : "none (static)",
            options_.det2d.empty() ? "" : ", 2D boxes from ", options_.det2d.c_str());
 }
 
@@ -125,6 +128,7 @@ void LvdotNode::onColorInfo(const boost::shared_ptr<const msg::CameraInfo>& m, i
 
 void LvdotNode::onOdom(const boost::shared_ptr<const msg::Odometry>& m) {
   odom_seen_ = true;
+  if (world_frame_.empty()) world_frame_ = stripSlash(toStd(m->header.frame_id));
   core_.setBodyFrame(toStd(m->child_frame_id));
   handle("odom", [&] { return SensorMessage(toOdometry(*m, options_.config.topics.odom)); });
 }
@@ -132,6 +136,7 @@ void LvdotNode::onOdom(const boost::shared_ptr<const msg::Odometry>& m) {
 // The pose topic is the alternative to odometry (as for a bag): unused once odometry came.
 void LvdotNode::onPose(const boost::shared_ptr<const msg::PoseStamped>& m) {
   if (odom_seen_) return;
+  if (world_frame_.empty()) world_frame_ = stripSlash(toStd(m->header.frame_id));
   handle("pose", [&] { return SensorMessage(toOdometry(*m, options_.config.topics.pose)); });
 }
 
@@ -163,7 +168,8 @@ void LvdotNode::publish(const std::vector<ObstacleFrame>& frames) {
       ROS_INFO("lvdot_node: %ld frames of 2D boxes from %s", core_.det2dFrames(),
                options_.det2d.c_str());
   }
-  for (const ObstacleFrame& f : frames) {
+  for (ObstacleFrame f : frames) {
+    if (!world_frame_.empty()) f.frame_id = world_frame_;  // the world the poses are in
     obstacles_pub_.publish(toObstacleArray(f));
     if (markers_pub_.getNumSubscribers() > 0) markers_pub_.publish(markers_.update(f));
     latest_ = f;
@@ -172,8 +178,7 @@ void LvdotNode::publish(const std::vector<ObstacleFrame>& frames) {
   const Pipeline* p = core_.pipeline();
   if (p && p->last().stamp != last_debug_stamp_ && debug_pub_.getNumSubscribers() > 0) {
     last_debug_stamp_ = p->last().stamp;
-    debug_pub_.publish(detectionMarkers(p->last().detections, p->last().stamp,
-                                        options_.config.pipeline.world_frame));
+    debug_pub_.publish(detectionMarkers(p->last().detections, p->last().stamp, worldFrame()));
   }
 }
 

@@ -44,6 +44,10 @@ class LvdotNode {
   template <typename Convert>
   void handle(const char* topic, Convert&& convert);
   void publish(const std::vector<ObstacleFrame>& frames);
+  // The odometry's frame once seen, else the configured one.
+  const std::string& worldFrame() const {
+    return world_frame_.empty() ? options_.config.pipeline.world_frame : world_frame_;
+  }
 
   NodeOptions options_;
   NodeCore core_;
@@ -55,7 +59,8 @@ class LvdotNode {
   double last_debug_stamp_ = -1.0;
   long messages_ = 0, invalid_ = 0, frames_out_ = 0;
   bool notes_logged_ = false, odom_seen_ = false;
-  StageTimings latency_;  // "callback" (whole) and "added" (callback minus pipeline), ms
+  std::string world_frame_;  // of the first odometry or pose message
+  StageTimings latency_;     // "callback" (whole) and "added" (callback minus pipeline), ms
 };
 
 }  // namespace lvdot::ros1
