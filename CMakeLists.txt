@@ -47,6 +47,15 @@ add_executable(lvdot_cli ${LVDOT_APP_SOURCES})
 set_target_properties(lvdot_cli PROPERTIES OUTPUT_NAME lvdot)
 target_link_libraries(lvdot_cli PRIVATE lvdot lvdot_options CLI11::CLI11 nlohmann_json::nlohmann_json)
 
+# The YOLO model ships in models/ and is looked up beside the executable (yolo_detector.hpp):
+# <exe dir>/models in the build tree (a link to the source's), <prefix>/share/lvdot/models
+# once installed.
+if(NOT CMAKE_CURRENT_SOURCE_DIR STREQUAL CMAKE_CURRENT_BINARY_DIR)
+  file(CREATE_LINK ${CMAKE_CURRENT_SOURCE_DIR}/models ${CMAKE_CURRENT_BINARY_DIR}/models SYMBOLIC)
+endif()
+install(TARGETS lvdot_cli RUNTIME DESTINATION bin)
+install(DIRECTORY models/ DESTINATION share/lvdot/models)
+
 if(LVDOT_BUILD_TESTS)
   enable_testing()
   find_package(GTest REQUIRED)

@@ -44,13 +44,14 @@ ColorImage personImage() {
   return {12.5, cv::imread(kPersonJpg, cv::IMREAD_COLOR)};
 }
 
-// Skips (with the reason) when the model or the photo is not installed.
-#define REQUIRE_MODEL()                                                                      \
-  do {                                                                                       \
-    if (findModelDir(YoloConfig{}).empty())                                                  \
-      GTEST_SKIP() << "no YOLO model found; set LVDOT_MODEL_DIR to a folder holding "        \
-                      "yolo-fastest-1.1.cfg/.weights/coco.names";                            \
-    if (!fs::exists(kPersonJpg)) GTEST_SKIP() << kPersonJpg << " missing (package darknet)"; \
+// The model ships with lvdot and the photo comes with scripts/install-deps: either one
+// missing is a failure, not a reason to skip.
+#define REQUIRE_MODEL()                                                                   \
+  do {                                                                                    \
+    std::string why; /* the warning lists where it looked */                              \
+    if (findModelDir({}).empty() && !makeYoloDetector({}, &why)) FAIL() << why;           \
+    if (!fs::exists(kPersonJpg))                                                          \
+      FAIL() << kPersonJpg << " missing: install package darknet (scripts/install-deps)"; \
   } while (0)
 
 // A fresh folder per test (and per process: other build folders may run these tests too).
@@ -319,10 +320,34 @@ TEST_F(YoloModel, FindModelDirTakesConfigThenEnvThenSearchList) {
   ::setenv("LVDOT_MODEL_DIR", with_cfg.c_str(), 1);
   EXPECT_EQ(findModelDir(config), with_cfg);
   ::setenv("LVDOT_MODEL_DIR", "", 1);  // empty counts as unset
-  const std::vector<std::string> search = modelDirCandidates(config);
-  ASSERT_EQ(search.size(), 3u);
-  EXPECT_EQ(search[0], "models/yolo-fastest-1.1");
-  EXPECT_EQ(search[2], "/work/shared/models/yolo-fastest-1.1");
+  EXPECT_EQ(modelDirCandidates(config, "/opt/lvdot/bin/lvdot"),
+            (std::vector<std::string>{"/opt/lvdot/bin/models/yolo-fastest-1.1",
+                                      "/opt/lvdot/share/lvdot/models/yolo-fastest-1.1"}));
+  EXPECT_EQ(modelDirCandidates(config, "b/./lvdot"),
+            (std::vector<std::string>{"b/models/yolo-fastest-1.1",
+                                      "share/lvdot/models/yolo-fastest-1.1"}));
+  EXPECT_TRUE(modelDirCandidates(config, "").empty());
+  config.model_dir = with_cfg;  // the executable matters only to the search
+  EXPECT_EQ(modelDirCandidates(config, "/opt/lvdot/bin/lvdot"), std::vector<std::string>{with_cfg});
+}
+
+TEST(YoloModelDir, FindsTheShippedModelBesideTheExecutable) {
+  EnvGuard guard("LVDOT_MODEL_DIR");
+  ::unsetenv("LVDOT_MODEL_DIR");
+  // The build tree: this test program sits beside the link CMake made to the source's
+  // models/, and that is the folder found (from any working directory).
+  const fs::path exe = executablePath(), cwd = fs::current_path();
+  EXPECT_EQ(exe.filename(), "lvdot_tests");
+  fs::current_path(fs::temp_directory_path());
+  const std::string found = findModelDir({});
+  fs::current_path(cwd);
+  EXPECT_EQ(found, (exe.parent_path() / "models" / kModelFolder).string());
+  const fs::path shipped = fs::path(LVDOT_SOURCE_DIR) / "models" / kModelFolder;
+  std::error_code ec;
+  EXPECT_TRUE(fs::equivalent(found, shipped, ec)) << found << " is not " << shipped;
+  for (const char* f : {"yolo-fastest-1.1.cfg", "yolo-fastest-1.1.weights", "coco.names", "LICENSE",
+                        "yolo-fastest-1.1_body.weights", "body.names"})
+    EXPECT_TRUE(fs::is_regular_file(shipped / f)) << shipped / f;
 }
 
 TEST_F(YoloModel, TruncatedWeightsThrowModelErrorNamingTheFile) {

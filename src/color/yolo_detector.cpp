@@ -118,7 +118,7 @@ std::string lookedIn(const YoloConfig& config) {
   std::string looked;
   for (const std::string& d : modelDirCandidates(config))
     looked += (looked.empty() ? "" : ", ") + displayPath(d);
-  return looked;
+  return looked.empty() ? "nowhere: the executable's path is unknown" : looked;
 }
 
 void validate(const YoloConfig& c) {
@@ -153,12 +153,25 @@ bool finiteRow(const float* row, int n) {
 
 }  // namespace
 
-std::vector<std::string> modelDirCandidates(const YoloConfig& config) {
+std::string executablePath() {
+  std::error_code ec;
+  const fs::path exe = fs::read_symlink("/proc/self/exe", ec);
+  return ec ? "" : exe.string();
+}
+
+std::vector<std::string> modelDirCandidates(const YoloConfig& config, const std::string& exe) {
   if (!config.model_dir.empty()) return {config.model_dir};
   const char* env = std::getenv("LVDOT_MODEL_DIR");
   if (env != nullptr && *env != '\0') return {env};
-  return {"models/yolo-fastest-1.1", "/usr/local/share/lvdot/models/yolo-fastest-1.1",
-          "/work/shared/models/yolo-fastest-1.1"};
+  if (exe.empty()) return {};
+  // Next to the executable, not the working directory: lvdot finds its model from any cwd.
+  const fs::path bin = fs::path(exe).parent_path();
+  return {(bin / "models" / kModelFolder).lexically_normal().string(),
+          (bin / ".." / "share" / "lvdot" / "models" / kModelFolder).lexically_normal().string()};
+}
+
+std::vector<std::string> modelDirCandidates(const YoloConfig& config) {
+  return modelDirCandidates(config, executablePath());
 }
 
 std::string findModelDir(const YoloConfig& config) {

@@ -1,7 +1,7 @@
 #pragma once
 // YOLO person detector (paper §III-B, color stage) run through OpenCV DNN on darknet files:
-// Yolo-Fastest 1.1 by default (COCO, ~1.4 MB). The model files are not part of the project;
-// they are found through a configurable folder (findModelDir).
+// Yolo-Fastest 1.1 by default (COCO, ~1.4 MB). The model ships with the project in
+// models/yolo-fastest-1.1 (installed to share/lvdot/models); findModelDir finds it.
 #include <memory>
 #include <opencv2/dnn.hpp>
 #include <stdexcept>
@@ -13,11 +13,20 @@
 
 namespace lvdot {
 
+// The default model's folder name, under a models/ folder.
+inline constexpr const char* kModelFolder = "yolo-fastest-1.1";
+
+// The running program's path (/proc/self/exe, symlinks resolved); "" where unknown.
+std::string executablePath();
+
 // The folders searched for the model, in order: the configured model_dir if non-empty;
-// else $LVDOT_MODEL_DIR if set and non-empty; else "models/yolo-fastest-1.1" (relative to
-// the working directory), "/usr/local/share/lvdot/models/yolo-fastest-1.1",
-// "/work/shared/models/yolo-fastest-1.1". An explicit folder is never followed by the
-// search list: a wrong setting is reported, not silently replaced.
+// else $LVDOT_MODEL_DIR if set and non-empty; else, beside the executable `exe`,
+// <exe dir>/models/yolo-fastest-1.1 (the build tree, where CMake links the source's
+// models/) and <exe dir>/../share/lvdot/models/yolo-fastest-1.1 (an install tree), both
+// normalised; none when `exe` is "". An explicit folder is never followed by the search
+// list: a wrong setting is reported, not silently replaced.
+std::vector<std::string> modelDirCandidates(const YoloConfig& config, const std::string& exe);
+// The same for the running program (executablePath()).
 std::vector<std::string> modelDirCandidates(const YoloConfig& config);
 
 // The first candidate folder holding config.cfg; "" when none does.
