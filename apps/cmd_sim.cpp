@@ -23,6 +23,7 @@ struct SimCommandOptions {
   std::string out = "lvdot-sim";
   std::string config;
   double camera_rate = 15.0;  // depth and color frames per second
+  bool compressed = false;    // images as image_transport's compressed topics
 };
 
 int runSim(const SimCommandOptions& o) {
@@ -35,9 +36,13 @@ int runSim(const SimCommandOptions& o) {
   const std::string det2d_path = o.out + "/det2d.jsonl";
   std::ofstream det2d(det2d_path);
   if (!det2d) throw std::runtime_error(det2d_path + ": cannot open for writing");
+  ros1::ImageTransport transport;
+  if (o.compressed)
+    transport = {ros1::DepthTransport::kCompressedDepth, ros1::ColorTransport::kJpeg};
   const auto summary = ros1::writeSimulationBag(
       o.out + "/scene.bag", simulator, config.topics, {},
-      [&](const Detections2D& d) { det2d << toDet2dLine(d) << "\n"; }, config.rig.cameraTopics());
+      [&](const Detections2D& d) { det2d << toDet2dLine(d) << "\n"; }, config.rig.cameraTopics(),
+      transport);
   det2d.close();
   if (!det2d) throw std::runtime_error(det2d_path + ": write failed");
   writeTruth(o.out + "/truth.json", simulator.truth(), simulator.meta());
@@ -63,6 +68,10 @@ Command addSimCommand(CLI::App& app) {
   app.add_option("--camera-rate", o->camera_rate, "depth and color frames per second")
       ->capture_default_str()
       ->check(CLI::Range(1.0, 60.0));
+  app.add_flag("--compressed", o->compressed,
+               "write depth as <depth topic>/compressedDepth (16-bit PNG, lossless after the mm "
+               "rounding) and color as <color topic>/compressed (JPEG), as image_transport "
+               "records them, instead of raw sensor_msgs/Image");
   app.add_option("--config", o->config, "YAML configuration (topics, rig) read over the defaults");
   return [o] { return runSim(*o); };
 }

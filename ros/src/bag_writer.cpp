@@ -6,6 +6,7 @@
 #include <map>
 
 #include "lvdot_ros/camera_info.hpp"
+#include "lvdot_ros/compressed_image.hpp"
 #include "lvdot_ros/image.hpp"
 #include "lvdot_ros/odometry.hpp"
 #include "lvdot_ros/pointcloud.hpp"
@@ -60,19 +61,31 @@ void checkDistinct(const std::string& path, const FrameIds& frames,
   }
 }
 
+// The image topics as written: compressed images go where image_transport puts them, and
+// checkDistinct then sees the names a reader will.
+void addSuffixes(std::vector<CameraTopics>& topics, const ImageTransport& transport) {
+  for (CameraTopics& t : topics) {
+    if (transport.depth != DepthTransport::kRaw) t.depth += kCompressedDepthSuffix;
+    if (transport.color != ColorTransport::kRaw) t.color += kCompressedSuffix;
+  }
+}
+
 }  // namespace
 
 BagWriter::BagWriter(const std::string& path, const SensorRig& rig, TopicsConfig topics,
-                     FrameIds frames, std::vector<CameraTopics> camera_topics)
+                     FrameIds frames, std::vector<CameraTopics> camera_topics,
+                     ImageTransport transport)
     : bag_(std::make_unique<Bag>()),
       path_(path),
       rig_(rig),
       topics_(std::move(topics)),
       frames_(std::move(frames)),
-      camera_topics_(std::move(camera_topics)) {
+      camera_topics_(std::move(camera_topics)),
+      transport_(transport) {
   if (camera_topics_.size() < rig_.cameras.size())
     throw BagError("bag '" + path + "': topics for " + std::to_string(camera_topics_.size()) +
                    " camera(s), but the rig has " + std::to_string(rig_.cameras.size()));
+  addSuffixes(camera_topics_, transport_);
   std::vector<CameraFrames> camera_frames;
   for (std::size_t i = 0; i < rig_.cameras.size(); ++i)
     camera_frames.push_back(frames_.camera(i, rig_.cameras[i].name));
@@ -130,14 +143,9 @@ bool BagWriter::write(const SensorMessage& message) {
     } else if (const auto* scan = std::get_if<LidarScan>(&message)) {
       put(topics_.lidar, toPointCloud2(*scan, frames_.lidar));
     } else if (const auto* depth = std::get_if<DepthFrame>(&message)) {
-      const std::size_t i = cameraIndex(depth->camera);
-      const std::string& frame = frames_.cameras[i].depth;
-      put(camera_topics_[i].depth, toDepthImage(*depth, frame));
-      put(camera_topics_[i].depth_info, toCameraInfo(rig_.cameras[i].depth, depth->stamp, frame));
+      writeDepth(*depth);
     } else if (const auto* color = std::get_if<ColorImage>(&message)) {
-      const std::size_t i = cameraIndex(color->camera);
-      put(camera_topics_[i].color, toColorMessage(*color, frames_.cameras[i].color));
-      writeColorInfo(color->stamp, color->camera);
+      writeColor(*color);
     }
   } catch (const ConversionError& e) {
     throw BagError("bag '" + path_ + "': " + e.what());
@@ -145,11 +153,41 @@ bool BagWriter::write(const SensorMessage& message) {
   return true;
 }
 
+void BagWriter::writeDepth(const DepthFrame& depth) {
+  const std::size_t i = cameraIndex(depth.camera);
+  const std::string& frame = frames_.cameras[i].depth;
+  if (transport_.depth == DepthTransport::kRaw)
+    put(camera_topics_[i].depth, toDepthImage(depth, frame));
+  else
+    put(camera_topics_[i].depth, toCompressedDepth(depth, frame));
+  put(camera_topics_[i].depth_info, toCameraInfo(rig_.cameras[i].depth, depth.stamp, frame));
+}
+
+void BagWriter::writeColor(const ColorImage& color) {
+  const std::size_t i = cameraIndex(color.camera);
+  const std::string& frame = frames_.cameras[i].color;
+  if (transport_.color == ColorTransport::kRaw)
+    put(camera_topics_[i].color, toColorMessage(color, frame));
+  else
+    put(camera_topics_[i].color,
+        toCompressedColor(color, frame,
+                          transport_.color == ColorTransport::kJpeg ? "jpeg" : "png"));
+  writeColorInfo(color.stamp, color.camera);
+}
+
 std::size_t BagWriter::cameraIndex(int camera) const {
   if (camera < 0 || static_cast<std::size_t>(camera) >= rig_.cameras.size())
     throw BagError("bag '" + path_ + "': a message of camera " + std::to_string(camera) +
                    ", but the rig has " + std::to_string(rig_.cameras.size()) + " camera(s)");
   return static_cast<std::size_t>(camera);
+}
+
+const std::string& BagWriter::depthTopic(int camera) const {
+  return camera_topics_[cameraIndex(camera)].depth;
+}
+
+const std::string& BagWriter::colorTopic(int camera) const {
+  return camera_topics_[cameraIndex(camera)].color;
 }
 
 void BagWriter::writeColorInfo(double stamp, int camera) {

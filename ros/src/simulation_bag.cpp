@@ -6,9 +6,9 @@ namespace lvdot::ros1 {
 SimulationBagSummary writeSimulationBag(
     const std::string& path, sim::Simulator& simulator, const TopicsConfig& topics,
     const FrameIds& frames, const std::function<void(const Detections2D&)>& on_detections,
-    const std::vector<CameraTopics>& camera_topics) {
+    const std::vector<CameraTopics>& camera_topics, const ImageTransport& transport) {
   SimulationBagSummary summary;
-  BagWriter writer(path, simulator.rig(), topics, frames, camera_topics);
+  BagWriter writer(path, simulator.rig(), topics, frames, camera_topics, transport);
   while (const auto message = simulator.next()) {
     if (const auto* det = std::get_if<Detections2D>(&*message)) {
       writer.writeColorInfo(det->stamp, det->camera);

@@ -17,6 +17,17 @@ class Simulator;
 
 namespace lvdot::ros1 {
 
+// How camera images go into the bag. Raw: sensor_msgs/Image on the configured topic T.
+// Otherwise as image_transport records them, sensor_msgs/CompressedImage: depth on
+// T/compressedDepth (16UC1 PNG, lossless after the millimetre rounding), color on
+// T/compressed (jpeg, lossy, or png). camera_info topics are the same either way.
+enum class DepthTransport { kRaw, kCompressedDepth };
+enum class ColorTransport { kRaw, kJpeg, kPng };
+struct ImageTransport {
+  DepthTransport depth = DepthTransport::kRaw;
+  ColorTransport color = ColorTransport::kRaw;
+};
+
 // Each message goes out with bag time = its header stamp. Before the first one, the rig's
 // extrinsics go out once on /tf_static (latched, stamped as that first message). Camera
 // i's messages go to camera_topics[i] in camera i's frames (FrameIds::camera).
@@ -26,13 +37,14 @@ class BagWriter {
   // fewer entries than the rig has cameras.
   BagWriter(const std::string& path, const SensorRig& rig, TopicsConfig topics = {},
             FrameIds frames = {},
-            std::vector<CameraTopics> camera_topics = RigConfig{}.cameraTopics());
+            std::vector<CameraTopics> camera_topics = RigConfig{}.cameraTopics(),
+            ImageTransport transport = {});
   ~BagWriter();  // closes the bag (errors then are swallowed: call close() to see them)
 
   // Odometry, a LiDAR scan, a depth frame (16UC1 mm, followed by its camera_info) or a
-  // color image (bgr8, followed by its camera_info); returns false for Detections2D,
-  // which have no place in the bag. Throws BagError for a message that cannot be written
-  // (a stamp ≤ 0, a wrong image type …).
+  // color image (bgr8, followed by its camera_info), images as the ImageTransport says;
+  // returns false for Detections2D, which have no place in the bag. Throws BagError for a message
+  // that cannot be written (a stamp ≤ 0, a wrong image type …).
   bool write(const SensorMessage& message);
   // A color camera_info alone: the simulator has color frames but no color images.
   void writeColorInfo(double stamp, int camera = 0);
@@ -40,9 +52,14 @@ class BagWriter {
   void close();
 
   long messages() const { return messages_; }  // written so far, tf_static included
+  // The topics camera `camera`'s images go to (with the transport's suffix); checked.
+  const std::string& depthTopic(int camera) const;
+  const std::string& colorTopic(int camera) const;
 
  private:
   void start(double stamp);
+  void writeDepth(const DepthFrame& depth);
+  void writeColor(const ColorImage& color);
   std::size_t cameraIndex(int camera) const;  // checked
   template <typename M>
   void put(const std::string& topic, const M& message);
@@ -53,7 +70,8 @@ class BagWriter {
   SensorRig rig_;
   TopicsConfig topics_;
   FrameIds frames_;
-  std::vector<CameraTopics> camera_topics_;
+  std::vector<CameraTopics> camera_topics_;  // as written: image topics with their suffix
+  ImageTransport transport_;
   bool started_ = false;
   long messages_ = 0;
 };
@@ -64,10 +82,11 @@ struct SimulationBagSummary {
 
 // Runs `simulator` to its end into a bag at `path` (rig from simulator.rig()). Detections2D
 // go to `on_detections` (e.g. a det2d.jsonl writer), with a color camera_info in the bag
-// at each one's stamp. Throws BagError.
+// at each one's stamp. Images go into the bag as `transport` says. Throws BagError.
 SimulationBagSummary writeSimulationBag(
     const std::string& path, sim::Simulator& simulator, const TopicsConfig& topics = {},
     const FrameIds& frames = {}, const std::function<void(const Detections2D&)>& on_detections = {},
-    const std::vector<CameraTopics>& camera_topics = RigConfig{}.cameraTopics());
+    const std::vector<CameraTopics>& camera_topics = RigConfig{}.cameraTopics(),
+    const ImageTransport& transport = {});
 
 }  // namespace lvdot::ros1
