@@ -92,17 +92,21 @@ void warnSkipped(const ros1::BagReader& reader, const PipelineCounters& c, std::
       warn(topic + ": skipped " + plural(n.unused, "message") + ": " + n.unused_reason);
   }
   const std::string odom = reader.odometryTopic();
-  const auto pipeline = [&](long count, const std::string& what) {
-    if (count > 0) warn("skipped " + plural(count, what));
+  const auto pipeline = [&](long count, const std::string& noun, const std::string& why) {
+    if (count > 0) warn("skipped " + plural(count, noun) + " " + why);
   };
-  pipeline(c.odometry_rejected, "pose on " + odom + " (not after the previous one, or not finite)");
-  pipeline(c.scans_no_pose, "LiDAR scan with no body pose near its stamp");
-  pipeline(c.scans_out_of_order, "LiDAR scan stamped at or before the previous one");
-  pipeline(c.depth_no_pose, "depth frame with no body pose near its stamp");
-  pipeline(c.depth_out_of_order, "depth frame stamped at or before the previous one");
-  pipeline(c.boxes_no_pose, "frame of 2D boxes with no body pose near its stamp");
-  pipeline(c.boxes_out_of_order, "frame of 2D boxes stamped at or before the previous one");
-  pipeline(c.color_images_undetected, "color image (no YOLO model: color detection is off)");
+  pipeline(c.odometry_rejected, "pose",
+           "on " + odom + " (not after the previous one, or not finite)");
+  pipeline(c.scans_no_pose, "LiDAR scan",
+           "without a body pose (none within pipeline.max_pose_gap)");
+  pipeline(c.scans_out_of_order, "LiDAR scan", "stamped at or before the previous one");
+  pipeline(c.depth_no_pose, "depth frame",
+           "without a body pose (none within pipeline.max_pose_gap)");
+  pipeline(c.depth_out_of_order, "depth frame", "stamped at or before the previous one");
+  pipeline(c.boxes_no_pose, "frame",
+           "of 2D boxes without a body pose (none within pipeline.max_pose_gap)");
+  pipeline(c.boxes_out_of_order, "frame", "of 2D boxes stamped at or before the previous one");
+  pipeline(c.color_images_undetected, "color image", "(no YOLO model: color detection is off)");
 }
 
 std::optional<std::string> missingStream(const ros1::BagReader& reader, Mode mode,

@@ -145,9 +145,11 @@ int runBag(const RunOptions& o) {
       } catch (const DepthFormatError& e) {
         throw ros1::BagError(o.bag + ": " + topicOf(*msg, config) + ": " + e.what());
       }
-      if (first) run.first_stamp = stamp;
-      first = false;
-      run.last_stamp = std::max(run.last_stamp, stamp);
+      if (!std::holds_alternative<OdometryMsg>(*msg)) {  // odometry may be on another clock
+        if (first) run.first_stamp = stamp;
+        first = false;
+        run.last_stamp = std::max(run.last_stamp, stamp);
+      }
       progress.update(item->second, run.frames);
     }
   } catch (const ros1::BagError& e) {

@@ -87,7 +87,7 @@ SensorMessage BagReader::Impl::convert(Stream stream, const detail::RawMessage& 
   switch (stream.role) {
     case Role::kLidar:
       check(sameDefinition<msg::PointCloud2>(raw));
-      return toLidarScan(detail::decode<msg::PointCloud2>(raw), topic /*, options.lidar_times*/);
+      return toLidarScan(detail::decode<msg::PointCloud2>(raw), topic, options.lidar_times);
     case Role::kLivox: {
       auto it = livox.find(raw.connection);
       if (it == livox.end())
@@ -188,8 +188,10 @@ void BagReader::Impl::countUnused() {
     const auto it = setup.find(t.topic);
     if (it != setup.end())
       c.unused_reason = it->second;
-    else if (t.topic == options.topics.tf)
-      c.unused_reason = "the body poses come from " + (plan.odom.empty() ? "--static" : plan.odom);
+    else if (t.topic == options.topics.tf || t.topic == options.topics.odom ||
+             t.topic == options.topics.pose)
+      c.unused_reason = plan.odom.empty() ? "the sensors are static (pose_source static)"
+                                          : "the body poses come from " + plan.odom;
     else
       c.unused_reason = "not an input of this run";
   }

@@ -90,6 +90,7 @@ void BagSource::stream(const std::vector<std::string>& topics) {
   });
   next_chunk_ = 0;
   pending_.clear();
+  pending_bytes_ = 0;
   stream_error_.clear();
 }
 
@@ -102,6 +103,7 @@ void BagSource::loadChunk(const ChunkSpan& chunk) {
   const auto wanted = [&](const Connection& c) { return streamed_.count(c.topic) > 0; };
   while (scanner_->nextInOpenChunk(m, wanted)) {
     if (!wanted(*m.connection)) continue;
+    pending_bytes_ += m.data.size();
     pending_.push_back({m.time_ns, loaded_++, keep(*m.connection, m.time, std::move(m.data))});
     std::push_heap(pending_.begin(), pending_.end(), Later{});
   }
@@ -124,6 +126,7 @@ std::optional<RawMessage> BagSource::next() {
   std::pop_heap(pending_.begin(), pending_.end(), Later{});
   RawMessage out = std::move(pending_.back().message);
   pending_.pop_back();
+  pending_bytes_ -= out.data.size();
   return out;
 }
 

@@ -71,6 +71,7 @@ class BagSource {
   std::optional<RawMessage> next();
   // Streamed messages decoded and waiting (the memory bound, for tests).
   std::size_t pending() const { return pending_.size(); }
+  std::size_t pendingBytes() const { return pending_bytes_; }
 
  private:
   // A decoded message waiting for the merge; ordered by receive time, then topic (so the
@@ -100,6 +101,7 @@ class BagSource {
   std::size_t next_chunk_ = 0;
   std::vector<Pending> pending_;  // a min-heap under Later
   std::uint64_t loaded_ = 0;      // messages decoded so far, for Pending::order
+  std::size_t pending_bytes_ = 0;
   std::string stream_error_;
 };
 

@@ -12,6 +12,8 @@
 #include "lvdot/pipeline/pipeline.hpp"
 #include "lvdot_ros/camera_info.hpp"
 #include "lvdot_ros/image.hpp"
+#include "lvdot_ros/livox_msg.hpp"
+#include "lvdot_ros/odometry.hpp"
 #include "lvdot_ros/pointcloud.hpp"
 #include "lvdot_ros/tf_static.hpp"
 #include "ros_fixtures.hpp"
@@ -63,8 +65,30 @@ inline msg::TransformStamped transform(const Pose& pose, double stamp, const std
   return m.transforms.front();
 }
 
-// The run with its poses on /tf (no odometry topic), sensors as BagWriter writes them.
-inline void writeTfBag(const std::string& path, const SimulatedRun& run) {
+// How writeVariantBag stores the run.
+struct Variant {
+  bool tf = false;     // poses on /tf (map -> odom -> base_link), no odometry topic
+  bool livox = false;  // the scans as livox_ros_driver2/CustomMsg, not PointCloud2
+};
+
+inline livox::CustomMsg2 toCustomMsg(const LidarScan& scan, const std::string& frame) {
+  livox::CustomMsg2 m;
+  m.header.stamp = toRosTime(scan.stamp);
+  m.header.frame_id = toRos(frame);
+  m.timebase = static_cast<std::uint64_t>(m.header.stamp.toNSec());
+  m.point_num = static_cast<std::uint32_t>(scan.points.size());
+  for (const Point& p : scan.points) {
+    livox::CustomPoint q;
+    q.x = p.x();
+    q.y = p.y();
+    q.z = p.z();
+    m.points.push_back(q);
+  }
+  return m;
+}
+
+// The run written with rosbag directly, sensors as BagWriter writes them.
+inline void writeVariantBag(const std::string& path, const SimulatedRun& run, Variant v) {
   const FrameIds frames;
   rosbag::Bag bag(path, rosbag::bagmode::Write);
   const double t0 = stampOf(run.messages.front());
@@ -73,6 +97,10 @@ inline void writeTfBag(const std::string& path, const SimulatedRun& run) {
   for (const SensorMessage& m : run.messages) {
     const double t = stampOf(m);
     if (const auto* odom = std::get_if<OdometryMsg>(&m)) {
+      if (!v.tf) {
+        put(bag, "/odom", t, toOdometryMessage(*odom, frames.world, frames.body));
+        continue;
+      }
       msg::TFMessage tf;
       if (t >= next_map) {
         tf.transforms.push_back(transform(mapFromOdom(t), t, "map", "odom"));
@@ -82,7 +110,10 @@ inline void writeTfBag(const std::string& path, const SimulatedRun& run) {
           transform(mapFromOdom(t).inverse() * odom->pose, t, "odom", frames.body));
       put(bag, "/tf", t, tf);
     } else if (const auto* scan = std::get_if<LidarScan>(&m)) {
-      put(bag, "/livox/lidar", t, toPointCloud2(*scan, frames.lidar));
+      if (v.livox)
+        put(bag, "/livox/lidar", t, toCustomMsg(*scan, frames.lidar));
+      else
+        put(bag, "/livox/lidar", t, toPointCloud2(*scan, frames.lidar));
     } else if (const auto* depth = std::get_if<DepthFrame>(&m)) {
       const CameraFrames f = frames.camera(0, "front");
       msg::Image image = toDepthImage(*depth, f.depth);
@@ -92,6 +123,10 @@ inline void writeTfBag(const std::string& path, const SimulatedRun& run) {
     }
   }
   bag.close();
+}
+
+inline void writeTfBag(const std::string& path, const SimulatedRun& run) {
+  writeVariantBag(path, run, {true, false});
 }
 
 // `lvdot run`'s loop in brief: tracks.jsonl's text and the reader's counts.

@@ -3,6 +3,8 @@
 // layout of the file changes nothing downstream.
 #include <gtest/gtest.h>
 
+#include <iostream>
+
 #include "bag_source.hpp"
 #include "bag_variants.hpp"
 #include "lvdot/eval/metrics.hpp"
@@ -61,16 +63,19 @@ TEST(RosBagOrder, ChunksAreDecodedLazily) {
   detail::BagSource source(dir.file("topic.bag"));
   ASSERT_GT(source.summary().chunks.size(), 10u);
   source.stream({"/odom", "/livox/lidar", "/camera/depth/image_rect_raw"});
-  std::size_t most = 0, total = 0;
+  std::size_t most = 0, total = 0, count = 0;
   double last = 0.0;
   while (auto m = source.next()) {
-    most = std::max(most, source.pending());
+    most = std::max(most, source.pendingBytes() + m->data.size());
     EXPECT_GE(m->bag_time, last);
     last = m->bag_time;
-    ++total;
+    total += m->data.size();
+    ++count;
   }
-  EXPECT_EQ(total, officeMessages().messages.size());
-  EXPECT_LT(most, total / 4) << "decoded messages waiting at once";
+  EXPECT_EQ(count, officeMessages().messages.size());
+  // About one chunk per topic (rosbag's 768 kB, or one large message) at a time.
+  EXPECT_LT(most, total / 5) << "bytes decoded and waiting at once, of " << total;
+  std::cout << "most bytes waiting: " << most << " of " << total << "\n";
 }
 
 TEST(RosBagOrder, PosesFromTfGiveTheTracksOfOdometry) {
@@ -85,7 +90,26 @@ TEST(RosBagOrder, PosesFromTfGiveTheTracksOfOdometry) {
   const TrackedBag tf = track(dir.file("tf.bag"), dir.file("tf.jsonl"));
   expectAccounted(tf);
   EXPECT_EQ(tf.odometry, odom.odometry);
-  for (double iou : {0.3, 0.5, 0.7}) EXPECT_NEAR(f1At(tf, iou), f1At(odom, iou), 0.01) << iou;
+  for (double iou : {0.3, 0.5, 0.7}) {
+    EXPECT_NEAR(f1At(tf, iou), f1At(odom, iou), 0.01) << iou;
+    std::cout << "F1 at " << iou << ": /odom " << f1At(odom, iou) << ", /tf " << f1At(tf, iou)
+              << "\n";
+  }
+}
+
+TEST(RosBagOrder, LivoxCustomMsgScansGiveTheTracksOfPointCloud2) {
+  TempDir dir;
+  writeVariantBag(dir.file("cloud.bag"), officeMessages(), {});
+  writeVariantBag(dir.file("livox.bag"), officeMessages(), {false, true});
+  const TrackedBag cloud = track(dir.file("cloud.bag"), dir.file("cloud.jsonl"));
+  const TrackedBag livox = track(dir.file("livox.bag"), dir.file("livox.jsonl"));
+  expectAccounted(livox);
+  EXPECT_EQ(livox.counts.at("/livox/lidar").read, 20);
+  for (double iou : {0.3, 0.5, 0.7}) {
+    EXPECT_NEAR(f1At(livox, iou), f1At(cloud, iou), 0.01) << iou;
+    std::cout << "F1 at " << iou << ": PointCloud2 " << f1At(cloud, iou) << ", CustomMsg "
+              << f1At(livox, iou) << "\n";
+  }
 }
 
 TEST(RosBagOrder, TfChainComposesAndHoldsItsSlowLink) {
