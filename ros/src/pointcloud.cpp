@@ -5,6 +5,8 @@
 #include <cstring>
 #include <limits>
 
+#include "pointcloud_times.hpp"
+
 namespace lvdot::ros1 {
 
 namespace {
@@ -72,7 +74,8 @@ void checkLayout(const msg::PointCloud2& cloud, const std::string& topic) {
 
 }  // namespace
 
-LidarScan toLidarScan(const msg::PointCloud2& cloud, const std::string& topic) {
+LidarScan toLidarScan(const msg::PointCloud2& cloud, const std::string& topic,
+                      const PointTimeOptions& times) {
   if (cloud.is_bigendian) fail(topic, "big-endian clouds are not supported");
   const Field x = findField(cloud, "x", topic);
   const Field y = findField(cloud, "y", topic);
@@ -89,6 +92,7 @@ LidarScan toLidarScan(const msg::PointCloud2& cloud, const std::string& topic) {
       scan.points.emplace_back(load(p, x), load(p, y), load(p, z));
     }
   }
+  scan.times = detail::pointTimes(cloud, topic, times);
   return scan;
 }
 

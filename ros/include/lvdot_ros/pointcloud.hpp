@@ -4,6 +4,7 @@
 
 #include "lvdot/core/types.hpp"
 #include "lvdot_ros/msgs.hpp"
+#include "lvdot_ros/point_times.hpp"
 
 namespace lvdot::ros1 {
 
@@ -13,7 +14,23 @@ namespace lvdot::ros1 {
 // Throws ConversionError naming `topic` for a big-endian cloud, a missing or non-float x,
 // y or z field, a field past the end of a point, a row_step shorter than a row, or data
 // shorter than the layout needs.
-LidarScan toLidarScan(const msg::PointCloud2& cloud, const std::string& topic);
+//
+// Per-point times (LidarScan::times, see point_times.hpp) come from `times.field` or, when
+// it is "", the first of these drivers' fields the cloud has:
+//   time_sec (UINT32/INT32) + time_nsec (UINT32)  absolute (Luminar)
+//   timestamp (FLOAT64)  absolute: seconds (Hesai) or nanoseconds (livox_ros_driver2),
+//                        whichever lies near the stamp; beyond 1e12 nanoseconds of
+//                        another clock; within ±1 s seconds relative to the stamp
+//   t (UINT32)  ns, relative to the stamp (Ouster)
+//   time (FLOAT32)  s, relative to the stamp (Velodyne)
+//   offset_time (UINT32)  ns, relative to the stamp (Livox)
+// A named field's datatype says what it holds: UINT32/INT32 ns relative, FLOAT32 s
+// relative, FLOAT64 as timestamp above ("time_sec" pairs with time_nsec). Without a time
+// field (or with times.enabled false) times stay empty. Throws ConversionError naming the
+// topic and field for a named field the cloud lacks, a time field of an unexpected type,
+// or times that span more than one sweep (kMaxSweep).
+LidarScan toLidarScan(const msg::PointCloud2& cloud, const std::string& topic,
+                      const PointTimeOptions& times = {});
 
 // An unorganised cloud of x, y, z, intensity float32 (intensity 0: LidarScan has none),
 // little-endian, is_dense when every point is finite.
