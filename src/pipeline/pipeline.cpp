@@ -1,5 +1,7 @@
 #include "lvdot/pipeline/pipeline.hpp"
 
+#include <algorithm>
+#include <cmath>
 #include <stdexcept>
 
 #include "lvdot/tracking/extrapolate.hpp"
@@ -21,6 +23,17 @@ const Frame* nearestOf(const std::deque<Frame>& frames, int camera, double stamp
       best = &f;
   }
   return best;
+}
+
+// The newest stamp a message needs the body pose at: a scan to be deskewed needs it up to
+// its last point's time.
+double poseNeededAt(const SensorMessage& message, bool deskew) {
+  double stamp = stampOf(message);
+  const auto* scan = std::get_if<LidarScan>(&message);
+  if (!deskew || !scan) return stamp;
+  for (const double t : scan->times)
+    if (std::isfinite(t)) stamp = std::max(stamp, t);
+  return stamp;
 }
 }  // namespace
 
@@ -125,7 +138,7 @@ bool Pipeline::tickReady(const Tick& tick, bool all) const {
 
 void Pipeline::drain(bool all, std::vector<ObstacleFrame>& out) {
   while (!waiting_.empty()) {
-    const double stamp = stampOf(waiting_.front());
+    const double stamp = poseNeededAt(waiting_.front(), config_.lidar.deskew);
     const bool pose_known = !poses_.empty() && poses_.newest() >= stamp;
     if (!pose_known && !all && waiting_.size() <= kMaxWaiting) break;
     const SensorMessage msg = std::move(waiting_.front());

@@ -41,13 +41,29 @@ void Pipeline::detectLidar(const LidarScan& scan) {
   ++counters_.scans_processed;
   const Pose world_from_lidar = *body * rig_.body_to_lidar;
   LidarDetections det;
-  {
+  if (config_.lidar.deskew && !scan.times.empty()) {
+    const LidarScan moved = deskewed(scan, world_from_lidar);
+    ScopedTimer t(timings_, "lidar detection");
+    det = lidar_.detect(moved, world_from_lidar);
+  } else {  // no per-point times: the scan as measured, from the pose at its stamp
     ScopedTimer t(timings_, "lidar detection");
     det = lidar_.detect(scan, world_from_lidar);
   }
   counters_.non_finite_points += static_cast<long>(det.non_finite);
   ticks_.push_back(Tick{scan.stamp, *body, world_from_lidar.translation(),
                         std::move(det.detections), std::move(det.cloud)});
+}
+
+// Each point with the body pose at its own time (poses_ holds them up to the scan's last
+// point: see drain).
+LidarScan Pipeline::deskewed(const LidarScan& scan, const Pose& world_from_lidar) {
+  ScopedTimer t(timings_, "deskew");
+  const LidarPoseAt pose_at = [this](double time) -> std::optional<Pose> {
+    const auto body = poses_.at(time, config_.pipeline.max_pose_gap);
+    if (!body) return std::nullopt;
+    return *body * rig_.body_to_lidar;
+  };
+  return deskewScan(scan, world_from_lidar, pose_at, &deskew_);
 }
 
 void Pipeline::detectDepth(const DepthFrame& depth) {

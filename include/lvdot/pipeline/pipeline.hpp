@@ -20,6 +20,7 @@
 #include "lvdot/core/timing.hpp"
 #include "lvdot/depth/visual_depth_detector.hpp"
 #include "lvdot/fusion/fusion.hpp"
+#include "lvdot/lidar/deskew.hpp"
 #include "lvdot/lidar/lidar_detector.hpp"
 #include "lvdot/pipeline/pipeline_state.hpp"
 #include "lvdot/tracking/tracker.hpp"
@@ -49,6 +50,9 @@ class Pipeline {
   const StageTimings& timings() const { return timings_; }
   const PipelineCounters& counters() const { return counters_; }
   const FrameSnapshot& last() const { return last_; }
+  // Scans with per-point times moved point by point (lidar.deskew), and their points left
+  // at the scan's pose for want of a body pose at their time.
+  const DeskewCounters& deskew() const { return deskew_; }
   Mode mode() const { return mode_; }
 
  private:
@@ -79,6 +83,7 @@ class Pipeline {
   // not after `last`, the stream's previous one) or as without a pose; advances `last`.
   std::optional<Pose> poseFor(double stamp, double& last, long& out_of_order, long& no_pose) const;
   void detectLidar(const LidarScan& scan);
+  LidarScan deskewed(const LidarScan& scan, const Pose& world_from_lidar);
   void detectDepth(const DepthFrame& frame);
   void detectColor(const ColorImage& image);
   void addBoxes(const Detections2D& boxes);
@@ -109,6 +114,7 @@ class Pipeline {
   std::vector<StreamStamps> camera_stamps_;  // per camera
   StageTimings timings_;
   PipelineCounters counters_;
+  DeskewCounters deskew_;
   FrameSnapshot last_;
 };
 
