@@ -44,6 +44,56 @@ std::vector<Candidate> candidates(const Scene& scene, const Eigen::Vector3d& ori
   return out;
 }
 
+// One ray's random fate, drawn for every ray so one ray's fate never shifts the others'.
+struct Draw {
+  bool dropped = false;
+  double noise = 0.0;  // metres added to the range
+};
+
+Draw drawRay(const LidarOptions& o, Rng& rng) {
+  const bool dropped = rng.bernoulli(o.dropout);
+  return {dropped, rng.normal(0.0, o.range_sigma)};
+}
+
+// The sensor at one pose: its origin, rotation and the primitives worth testing.
+struct Viewpoint {
+  Viewpoint(const Scene& s, int actors, const Pose& world_to_lidar)
+      : scene(s),
+        num_actors(actors),
+        origin(world_to_lidar.translation()),
+        rot(world_to_lidar.rotation()),
+        cands(candidates(s, origin)) {}
+  const Scene& scene;
+  int num_actors;
+  Eigen::Vector3d origin;
+  Eigen::Matrix3d rot;
+  std::vector<Candidate> cands;
+};
+
+// Casts ray `dir_l` (LiDAR frame); a return is appended to `result`. Returns whether one was.
+bool castRay(const Viewpoint& v, const Eigen::Vector3d& dir_l, const Draw& draw,
+             const LidarOptions& o, LidarResult& result) {
+  const Eigen::Vector3d d = v.rot * dir_l;
+  const Eigen::Vector3d inv = safeInverse(d);
+  Hit hit;
+  const double t_room = exitRoom(v.scene.room, v.origin, inv);
+  if (std::isfinite(t_room)) hit = {t_room, kStatic};
+  for (const Candidate& c : v.cands) {
+    if (c.axis.dot(d) < c.cos_half_angle) continue;
+    const double t = c.box ? intersectBox(c.box->box, v.origin, inv)
+                           : intersectCylinder(c.cylinder->cylinder, v.origin, d);
+    if (t < hit.t) hit = {t, c.box ? c.box->owner : c.cylinder->owner};
+  }
+  const double range = hit.t + draw.noise;
+  if (draw.dropped || hit.owner == kNoHit || !(range >= o.min_range) || !(range <= o.max_range) ||
+      hit.t > o.max_range) {
+    return false;
+  }
+  result.scan.points.push_back((dir_l * range).cast<float>());
+  if (hit.owner >= 0 && hit.owner < v.num_actors) ++result.points_per_actor[hit.owner];
+  return true;
+}
+
 }  // namespace
 
 // The pattern with its elevation band precomputed (sin() per ray would double the cost).
@@ -54,10 +104,16 @@ class Pattern {
     s_lo_ = std::sin(o.min_elevation_deg * deg);
     s_hi_ = std::sin(o.max_elevation_deg * deg);
   }
+  // R2 sequence (Roberts 2018): alpha = (1/g, 1/g²) with g the plastic number.
+  static constexpr double g = 1.32471795724474602596;
+  static constexpr double a1 = 1.0 / g, a2 = 1.0 / (g * g);
+
+  // The ray's azimuth as a fraction of the turn, in [0, 1).
+  static double azimuthFraction(std::int64_t index) {
+    const double x = 0.5 + a1 * static_cast<double>(index);
+    return x - std::floor(x);
+  }
   Eigen::Vector3d direction(std::int64_t index) const {
-    // R2 sequence (Roberts 2018): alpha = (1/g, 1/g²) with g the plastic number.
-    constexpr double g = 1.32471795724474602596;
-    constexpr double a1 = 1.0 / g, a2 = 1.0 / (g * g);
     const double n = static_cast<double>(index);
     const double x = 0.5 + a1 * n, y = 0.5 + a2 * n;
     const double u = x - std::floor(x), v = y - std::floor(y);
@@ -81,33 +137,42 @@ LidarResult simulateLidar(const Scene& scene, int num_actors, const Pose& world_
   result.points_per_actor.assign(std::max(0, num_actors), 0);
   const int n = std::max(0, o.points);
   result.scan.points.reserve(n);
-  const Eigen::Vector3d origin = world_to_lidar.translation();
-  const Eigen::Matrix3d rot = world_to_lidar.rotation();
-  const std::vector<Candidate> cands = candidates(scene, origin);
+  const Viewpoint view(scene, num_actors, world_to_lidar);
   const std::int64_t first = scan_index * static_cast<std::int64_t>(n);
   const Pattern pattern(o);
+  for (int i = 0; i < n; ++i)
+    castRay(view, pattern.direction(first + i), drawRay(o, rng), o, result);
+  return result;
+}
+
+LidarResult simulateLidarSweep(const SweepAt& view_at, std::int64_t scan_index,
+                               const LidarOptions& o, Rng& rng) {
+  const int n = std::max(0, o.points);
+  const int slices = std::max(1, o.sweep_slices);
+  const std::int64_t first = scan_index * static_cast<std::int64_t>(n);
+  // Draws in ray order, as simulateLidar's, though the rays are cast in time order.
+  std::vector<Draw> draws;
+  draws.reserve(n);
+  std::vector<std::vector<int>> rays(slices);
   for (int i = 0; i < n; ++i) {
-    const Eigen::Vector3d dir_l = pattern.direction(first + i);
-    const Eigen::Vector3d d = rot * dir_l;
-    const Eigen::Vector3d inv = safeInverse(d);
-    Hit hit;
-    const double t_room = exitRoom(scene.room, origin, inv);
-    if (std::isfinite(t_room)) hit = {t_room, kStatic};
-    for (const Candidate& c : cands) {
-      if (c.axis.dot(d) < c.cos_half_angle) continue;
-      const double t = c.box ? intersectBox(c.box->box, origin, inv)
-                             : intersectCylinder(c.cylinder->cylinder, origin, d);
-      if (t < hit.t) hit = {t, c.box ? c.box->owner : c.cylinder->owner};
-    }
-    // Draw both random numbers for every ray so one ray's fate never shifts the others'.
-    const bool dropped = rng.bernoulli(o.dropout);
-    const double range = hit.t + rng.normal(0.0, o.range_sigma);
-    if (dropped || hit.owner == kNoHit || !(range >= o.min_range) || !(range <= o.max_range) ||
-        hit.t > o.max_range) {
-      continue;
-    }
-    result.scan.points.push_back((dir_l * range).cast<float>());
-    if (hit.owner >= 0 && hit.owner < num_actors) ++result.points_per_actor[hit.owner];
+    draws.push_back(drawRay(o, rng));
+    const double u = Pattern::azimuthFraction(first + i);
+    rays[std::min(slices - 1, static_cast<int>(u * slices))].push_back(i);
+  }
+  LidarResult result;
+  result.scan.points.reserve(n);
+  result.scan.times.reserve(n);
+  const Pattern pattern(o);
+  for (int s = 0; s < slices; ++s) {
+    if (rays[s].empty()) continue;
+    const double t = o.sweep_time * (s + 0.5) / slices;
+    const SweepView sv = view_at(t);
+    result.points_per_actor.resize(
+        std::max<std::size_t>(result.points_per_actor.size(), std::max(0, sv.num_actors)), 0);
+    const Viewpoint view(sv.scene, sv.num_actors, sv.world_to_lidar);
+    for (const int i : rays[s])
+      if (castRay(view, pattern.direction(first + i), draws[i], o, result))
+        result.scan.times.push_back(t);
   }
   return result;
 }

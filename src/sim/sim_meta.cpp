@@ -76,7 +76,7 @@ json options(const SimOptions& o) {
   const LidarOptions& l = o.lidar;
   const DepthOptions& d = o.depth;
   const DetectorOptions& c = o.color;
-  return {
+  json out = {
       {"duration", o.duration},
       {"start_stamp", o.start_stamp},
       {"observable_min_lidar_points", o.observable_min_lidar_points},
@@ -116,6 +116,12 @@ json options(const SimOptions& o) {
         {"position_sigma", o.odometry.position_sigma},
         {"yaw_sigma", o.odometry.yaw_sigma}}},
   };
+  // Only when on: instantaneous scans keep the meta of every earlier run.
+  if (l.sweep_time > 0.0) {
+    out["lidar"]["sweep_time"] = l.sweep_time;
+    out["lidar"]["sweep_slices"] = l.sweep_slices;
+  }
+  return out;
 }
 
 nlohmann::json cameras(const SensorRig& rig) {

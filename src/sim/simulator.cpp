@@ -42,6 +42,12 @@ Simulator::Simulator(World world, SensorRig rig, SimOptions options)
   requireRate(o.lidar.enabled, o.lidar.rate, "lidar");
   requireRate(o.depth.enabled, o.depth.rate, "depth");
   requireRate(o.color.enabled, o.color.rate, "color");
+  // A sweep longer than the scan period would overlap the next scan.
+  if (o.lidar.enabled && !(o.lidar.sweep_time >= 0.0 && o.lidar.sweep_time * o.lidar.rate <= 1.0 &&
+                           o.lidar.sweep_slices >= 1))
+    throw std::invalid_argument(
+        "simulator: lidar sweep_time must lie in [0, 1/rate] s, with "
+        "sweep_slices >= 1");
   for (const CameraRig& c : rig_.cameras) {
     if (o.depth.enabled && !c.depth.valid())
       throw std::invalid_argument("simulator: invalid depth camera '" + c.name + "'");
@@ -99,8 +105,16 @@ const CameraRig& Simulator::cameraAt(int camera) const {
 
 LidarResult Simulator::lidarScan(std::int64_t index) const {
   const double t = timeOf(kLidar, index);
-  const std::vector<ActorState> actors = world_.actorsAt(t);
   Rng rng = rngFor(kLidar, index);
+  if (options_.lidar.sweep_time > 0.0) {  // the robot and the people move during the sweep
+    const SweepAt view_at = [&](double dt) {
+      const std::vector<ActorState> actors = world_.actorsAt(t + dt);
+      return SweepView{world_.sceneOf(actors), static_cast<int>(actors.size()),
+                       world_.robotPose(t + dt) * rig_.body_to_lidar};
+    };
+    return simulateLidarSweep(view_at, index, options_.lidar, rng);
+  }
+  const std::vector<ActorState> actors = world_.actorsAt(t);
   return simulateLidar(world_.sceneOf(actors), static_cast<int>(actors.size()),
                        world_.robotPose(t) * rig_.body_to_lidar, index, options_.lidar, rng);
 }
@@ -172,6 +186,7 @@ SensorMessage Simulator::emit(Stream s, std::int64_t index, int camera) {
   }
   LidarResult r = lidarScan(index);
   r.scan.stamp = stampOf(kLidar, index);
+  for (double& time : r.scan.times) time += r.scan.stamp;
   PendingTruth p;
   p.frame.stamp = r.scan.stamp;
   for (const ActorState& a : world_.actorsAt(timeOf(kLidar, index))) {
