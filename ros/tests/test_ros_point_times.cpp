@@ -244,7 +244,8 @@ TEST(RosPointTimes, RealLuminarScansHaveOneSweepOfTimesAtTheStamp) {
     EXPECT_LT(*hi - *lo, 0.15) << "scan " << scans;
     EXPECT_GT(*hi - *lo, 0.05) << "scan " << scans;
     EXPECT_LT(std::abs(*lo - scan.stamp), 0.2) << "scan " << scans;
-    EXPECT_LT(std::abs(*hi - scan.stamp), 0.2) << "scan " << scans;
+    // This driver stamps the sweep's end: the last point at the stamp (−0.088 … 0 s).
+    EXPECT_NEAR(*hi, scan.stamp, 1e-3) << "scan " << scans;
     std::size_t forward = 0;
     for (std::size_t i = 1; i < scan.times.size(); ++i)
       forward += scan.times[i] >= scan.times[i - 1];
