@@ -64,7 +64,9 @@ Pipeline::Pipeline(const Config& config, Mode mode, std::unique_ptr<Detector2D> 
       depth_(config.depth, config.udepth, config.ensemble, config.whole_box),
       color_(std::move(color)),
       tracker_(config.tracker, config.association, config.kalman, config.dynamic),
-      poses_(5.0),
+      poses_(config.pipeline.pose_source == "static"
+                 ? PoseBuffer::fixedAt(Pose(config.pipeline.static_pose))
+                 : PoseBuffer(5.0)),
       camera_stamps_(rig_.cameras.size()) {
   if (mode_ != Mode::kLidar && rig_.cameras.empty())
     throw std::invalid_argument(toString(mode_) + " mode needs a camera, but rig.cameras is empty");
