@@ -128,7 +128,7 @@ void planPose(const Checker& check, const BagReaderOptions& options, TopicPlan& 
   const std::string hint = " (for a sensor that does not move: --static)";
   if (source == PoseSource::kOdometry) check.missing("no odometry: neither " + odom + hint);
   if (source == PoseSource::kTf) check.missing("no body poses: no " + tf + hint);
-  check.missing("no body poses: neither " + odom + " nor " + tf + hint);
+  check.missing("no body poses: no odometry (neither " + odom + ") and no " + tf + hint);
 }
 
 }  // namespace
