@@ -1,6 +1,7 @@
 // `lvdot run`: the pipeline on a recorded ROS1 bag (read directly, no ROS master), or the
 // tracker alone on another detector's boxes (--det3d).
 #include <chrono>
+#include <ctime>
 #include <filesystem>
 #include <iostream>
 #include <memory>
@@ -77,9 +78,18 @@ std::vector<std::array<int, 2>> colorSizes(const SensorRig& rig) {
   return sizes;
 }
 
+// CPU time of the calling thread: reading's cost, without the time another process or
+// thread held the core.
+double threadCpuSeconds() {
+  timespec t{};
+  clock_gettime(CLOCK_THREAD_CPUTIME_ID, &t);
+  return static_cast<double>(t.tv_sec) + static_cast<double>(t.tv_nsec) * 1e-9;
+}
+
 struct BagRun {
   long frames = 0;
-  double read_seconds = 0.0;  // reading and decoding the bag (on the prefetch thread)
+  double read_seconds = 0.0;      // reading and decoding the bag (on the prefetch thread)
+  double read_cpu_seconds = 0.0;  // the same in that thread's CPU time (not preempted time)
   double first_stamp = 0.0, last_stamp = 0.0;
   std::string error;
 };
@@ -124,9 +134,11 @@ int runBag(const RunOptions& o) {
     Prefetch<Item> messages(
         [&reader, &run]() -> std::optional<Item> {
           const auto start = std::chrono::steady_clock::now();
+          const double cpu_start = threadCpuSeconds();
           auto m = reader.next();
           run.read_seconds +=
               std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+          run.read_cpu_seconds += threadCpuSeconds() - cpu_start;
           if (!m) return std::nullopt;
           return Item{std::move(*m), reader.progress()};
         },
@@ -182,6 +194,7 @@ int runBag(const RunOptions& o) {
       {"bag_seconds", span},
       {"wall_seconds", wall},
       {"read_seconds", run.read_seconds},
+      {"read_cpu_seconds", run.read_cpu_seconds},
       {"realtime_factor", wall > 0 ? span / wall : 0.0},
       {"error", run.error.empty() ? nlohmann::json() : nlohmann::json(run.error)}};
   if (replay_2d)
@@ -191,9 +204,10 @@ int runBag(const RunOptions& o) {
   const PipelineCounters& c = pipeline.counters();
   std::cout << "lvdot run: " << o.bag << ", mode " << toString(mode) << ", " << span
             << " s of bag in " << wall << " s (" << (wall > 0 ? span / wall : 0.0)
-            << "x real time); reading and decoding the bag " << run.read_seconds << " s ("
-            << (wall > 0 ? 100.0 * run.read_seconds / wall : 0.0)
-            << " % of it, on a second thread)\n"
+            << "x real time); reading and decoding the bag " << run.read_seconds << " s, "
+            << run.read_cpu_seconds << " s of CPU ("
+            << (wall > 0 ? 100.0 * run.read_cpu_seconds / wall : 0.0)
+            << " % of the wall time, on a second thread)\n"
             << "input: " << c.scans << " LiDAR scans (" << c.scans_processed << " processed), "
             << c.depth_frames << " depth frames (" << c.depth_processed << " processed), "
             << c.boxes_processed << " frames of 2D boxes, " << c.odometry << " odometry\n"
