@@ -34,6 +34,7 @@ ros1::BagReaderOptions readerOptions(const Config& config, Mode mode, bool repla
   if (o.pose_source == ros1::PoseSource::kStatic) o.frames.world = config.pipeline.world_frame;
   o.lidar_times.field = config.lidar.time_field;
   o.lidar_times.stamp_at_end = config.lidar.stamp_at == "end";
+  o.lidar_times.enabled = config.lidar.deskew;  // off: an odd time field does not stop a run
   using ros1::Use;
   o.lidar = mode == Mode::kCamera ? Use::kIgnore : Use::kRequire;
   o.depth = mode == Mode::kLidar ? Use::kIgnore
