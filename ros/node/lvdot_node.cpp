@@ -10,6 +10,7 @@
 #include <csignal>
 #include <fstream>
 
+#include "lvdot/core/memory.hpp"
 #include "lvdot/io/config_yaml.hpp"
 #include "node_shell.hpp"
 
@@ -41,6 +42,7 @@ lvdot::ros1::NodeOptions readOptions(ros::NodeHandle& pnh) {
 }  // namespace
 
 int main(int argc, char** argv) {
+  lvdot::keepFreedMemory();  // as the lvdot command: frames' buffers stay mapped
   ros::init(argc, argv, "lvdot_node", ros::init_options::NoSigintHandler);
   std::signal(SIGINT, onSignal);
   std::signal(SIGTERM, onSignal);

@@ -6,7 +6,8 @@ namespace lvdot {
 // Tells glibc's malloc to keep freed memory instead of returning it to the kernel after
 // every frame: each frame allocates and frees a few hundred kilobytes, and on virtual
 // machines the page faults of re-obtaining them cost more than the processing itself.
-// Called once by the executables (CLI, node, benchmarks); a no-op on other C libraries.
-void keepFreedMemory();
+// Called once by the executables (CLI, node, benchmarks). Returns whether the setting
+// took (false on other C libraries).
+bool keepFreedMemory();
 
 }  // namespace lvdot
