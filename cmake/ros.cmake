@@ -46,6 +46,12 @@ target_link_libraries(lvdot_ros
 # The command line reads and writes bags (`lvdot run --bag`, `lvdot sim`).
 target_link_libraries(lvdot_cli PRIVATE lvdot_ros)
 
+if(LVDOT_BUILD_BENCH)
+  # Reading and decoding bags (`lvdot run`'s prefetch thread).
+  add_executable(lvdot_ros_bench ${CMAKE_CURRENT_SOURCE_DIR}/ros/bench/bench_bag_read.cpp)
+  target_link_libraries(lvdot_ros_bench PRIVATE lvdot_ros lvdot_options benchmark::benchmark)
+endif()
+
 if(LVDOT_BUILD_TESTS)
   file(GLOB LVDOT_ROS_TEST_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/ros/tests/*.cpp)
   add_executable(lvdot_ros_tests ${LVDOT_ROS_TEST_SOURCES})

@@ -143,3 +143,23 @@ TEST(DepthImage, IntrinsicsMismatchIsRejectedWithBothSizes) {
   EXPECT_NE(errorOf([&] { checkIntrinsics(f, cam); }), "");
   EXPECT_NE(errorOf([&] { checkIntrinsics(f, PinholeCamera{}); }), "");
 }
+
+// The fast path (host order 16UC1) and the general one agree value for value, with the
+// data at an odd address and an odd step (a row in a bag has no alignment), and a scale
+// whose product overflows float goes the checked way: no return, not infinity.
+TEST(DepthImage, HostOrder16UC1MatchesTheSwappedDecodingAtOddAddresses) {
+  const auto little = rows(kMillimetres, 1, false);
+  const auto big = rows(kMillimetres, 1, true);
+  std::vector<std::uint8_t> odd(little.size() + 1);
+  std::memcpy(odd.data() + 1, little.data(), little.size());
+  const DepthFrame fast = decodeDepth("16UC1", 3, 2, 7, odd.data() + 1, little.size(), false, 0);
+  const DepthFrame slow = decodeDepth("16UC1", 3, 2, 7, big.data(), big.size(), true, 0);
+  for (int v = 0; v < 2; ++v)
+    for (int u = 0; u < 3; ++u)
+      EXPECT_EQ(fast.depth.at<float>(v, u), slow.depth.at<float>(v, u)) << v << "," << u;
+  EXPECT_FLOAT_EQ(fast.depth.at<float>(1, 0), 65.535f);
+  const DepthFrame huge =
+      decodeDepth("16UC1", 3, 2, 7, little.data(), little.size(), false, 0, 1e36);
+  EXPECT_EQ(huge.depth.at<float>(0, 0), 0.0f);  // 1000 * 1e36 m: beyond float, no return
+  EXPECT_EQ(huge.depth.at<float>(0, 1), 0.0f);
+}

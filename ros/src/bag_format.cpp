@@ -81,7 +81,13 @@ bool RecordFile::read(std::uint64_t n, std::vector<std::uint8_t>& out) {
   if (!error_.empty()) return false;
   if (n > size_ - pos_) return fail("truncated at byte " + std::to_string(size_) + " in a record");
   out.resize(n);
-  in_.read(reinterpret_cast<char*>(out.data()), static_cast<std::streamsize>(n));
+  return read(n, out.data());
+}
+
+bool RecordFile::read(std::uint64_t n, std::uint8_t* out) {
+  if (!error_.empty()) return false;
+  if (n > size_ - pos_) return fail("truncated at byte " + std::to_string(size_) + " in a record");
+  in_.read(reinterpret_cast<char*>(out), static_cast<std::streamsize>(n));
   if (in_.gcount() != static_cast<std::streamsize>(n))
     return fail("read error at byte " + std::to_string(pos_));
   pos_ += n;

@@ -44,6 +44,7 @@ class RecordFile {
   bool atEnd() const { return pos_ == size_; }
   bool readHeader(Record& record);
   bool read(std::uint64_t n, std::vector<std::uint8_t>& out);
+  bool read(std::uint64_t n, std::uint8_t* out);  // `out` has room for n bytes
   bool skip(std::uint64_t n);
   bool seek(std::uint64_t pos);
   // Records the first error (with the file size) and returns false.

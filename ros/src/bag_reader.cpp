@@ -5,6 +5,7 @@
 #include <filesystem>
 
 #include "bag_setup.hpp"
+#include "image_wire.hpp"
 #include "lvdot_ros/compressed_image.hpp"
 #include "lvdot_ros/image.hpp"
 #include "lvdot_ros/livox.hpp"
@@ -92,11 +93,12 @@ SensorMessage BagReader::Impl::convert(Stream stream, const detail::RawMessage& 
       auto it = livox.find(raw.connection);
       if (it == livox.end())
         it = livox.emplace(raw.connection, LivoxDecoder(raw.connection->definition, topic)).first;
-      return it->second.decode(raw.data.data(), raw.data.size(), options.lidar_times);
+      return it->second.decode(raw.bytes, raw.size, options.lidar_times);
     }
     case Role::kDepth: {
       check(sameDefinition<msg::Image>(raw));
-      DepthFrame frame = toDepthFrame(detail::decode<msg::Image>(raw), topic, options.depth_scale);
+      DepthFrame frame =
+          toDepthFrame(detail::readImage(raw.bytes, raw.size, topic), topic, options.depth_scale);
       frame.camera = stream.camera;
       return frame;
     }
@@ -109,7 +111,7 @@ SensorMessage BagReader::Impl::convert(Stream stream, const detail::RawMessage& 
     }
     case Role::kColor: {
       check(sameDefinition<msg::Image>(raw));
-      ColorImage image = toColorImage(detail::decode<msg::Image>(raw), topic);
+      ColorImage image = toColorImage(detail::readImage(raw.bytes, raw.size, topic), topic);
       image.camera = stream.camera;
       return image;
     }

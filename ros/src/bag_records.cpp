@@ -9,11 +9,10 @@ namespace {
 
 // Decompresses a whole chunk; false for corrupt data or a size that does not match.
 bool decompress(const std::string& kind, std::vector<std::uint8_t>& in, std::uint32_t size,
-                std::vector<std::uint8_t>& out) {
-  out.resize(size);
+                std::uint8_t* out) {
   unsigned int got = size;
   auto* src = reinterpret_cast<char*>(in.data());
-  auto* dst = reinterpret_cast<char*>(out.data());
+  auto* dst = reinterpret_cast<char*>(out);
   const auto n = static_cast<unsigned int>(in.size());
   if (kind == "lz4")
     return roslz4_buffToBuffDecompress(src, n, dst, &got) == ROSLZ4_OK && got == size;
@@ -56,14 +55,20 @@ bool RecordScanner::loadChunk(const Record& record) {
       std::min<std::uint64_t>(record.data_len, file_.size() - chunk_start_);
   chunk_cut_ = available < record.data_len;
   if (available > kMaxChunk) return fail("corrupt chunk length" + at);
+  // Not zero-filled first: every byte is read or decompressed into it.
   if (kind == "none") {
-    if (!file_.read(available, chunk_)) return false;
+    chunk_size_ = available;
+    chunk_.reset(new std::uint8_t[chunk_size_]);
+    if (!file_.read(available, chunk_.get())) return false;
   } else if (kind == "lz4" || kind == "bz2") {
     // A compressed chunk cannot be read in part.
     if (chunk_cut_) return fail("truncated in the " + kind + " chunk" + at);
     std::vector<std::uint8_t> packed;
     if (!file_.read(available, packed)) return false;
-    if (!decompress(kind, packed, size, chunk_)) return fail("corrupt " + kind + " chunk" + at);
+    chunk_size_ = size;
+    chunk_.reset(new std::uint8_t[chunk_size_]);
+    if (!decompress(kind, packed, size, chunk_.get()))
+      return fail("corrupt " + kind + " chunk" + at);
   } else {
     return fail("chunk compression '" + kind + "' is not supported" + at);
   }
@@ -83,9 +88,9 @@ void RecordScanner::addConnection(const Fields& header, const std::uint8_t* data
 }
 
 bool RecordScanner::nextInChunk(ScannedMessage& out, const Want& want) {
-  while (chunk_pos_ < chunk_.size()) {
-    const std::uint8_t* p = chunk_.data() + chunk_pos_;
-    const std::size_t left = chunk_.size() - chunk_pos_;
+  while (chunk_pos_ < chunk_size_) {
+    const std::uint8_t* p = chunk_.get() + chunk_pos_;
+    const std::size_t left = chunk_size_ - chunk_pos_;
     const std::string at = " at byte " + std::to_string(chunk_start_ + chunk_pos_);
     const auto cut = [&](const std::string& what) {
       return fail((chunk_cut_ ? "truncated in the message record" : "corrupt " + what) + at);
@@ -111,8 +116,10 @@ bool RecordScanner::nextInChunk(ScannedMessage& out, const Want& want) {
     out.connection = &it->second;
     out.time = seconds(time);
     out.time_ns = nanoseconds(time);
-    out.data.clear();
-    if (want(it->second)) out.data.assign(data, data + data_len);
+    const bool wanted = want(it->second);
+    out.chunk = wanted ? chunk_ : nullptr;
+    out.bytes = wanted ? data : nullptr;
+    out.size = wanted ? data_len : 0;
     return true;
   }
   in_chunk_ = false;

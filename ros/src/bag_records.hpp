@@ -5,6 +5,7 @@
 #include <cstdint>
 #include <functional>
 #include <map>
+#include <memory>
 #include <string>
 #include <vector>
 
@@ -17,7 +18,10 @@ struct ScannedMessage {
   const Connection* connection = nullptr;
   double time = 0.0;
   std::uint64_t time_ns = 0;
-  std::vector<std::uint8_t> data;  // filled only when the caller wants the connection
+  // Set only when the caller wants the connection: the bytes, inside the chunk's buffer.
+  std::shared_ptr<const std::uint8_t[]> chunk;
+  const std::uint8_t* bytes = nullptr;
+  std::size_t size = 0;
 };
 
 class RecordScanner {
@@ -40,6 +44,9 @@ class RecordScanner {
   bool openChunk(std::uint64_t pos);
   // The next message of the open chunk; false at its end or at damage.
   bool nextInOpenChunk(ScannedMessage& out, const Want& want);
+  // The open chunk's uncompressed bytes (shared with the messages taken from it).
+  std::shared_ptr<const std::uint8_t[]> chunkBuffer() const { return chunk_; }
+  std::size_t chunkBytes() const { return chunk_size_; }
   // File offset of the chunk record the last message came from.
   std::uint64_t chunkRecord() const { return chunk_record_; }
 
@@ -51,7 +58,10 @@ class RecordScanner {
   bool fail(const std::string& what);
 
   RecordFile file_;
-  std::vector<std::uint8_t> chunk_;  // the current chunk's records, uncompressed
+  // The current chunk's records, uncompressed; a new buffer for each chunk, since messages
+  // handed out keep theirs.
+  std::shared_ptr<std::uint8_t[]> chunk_;
+  std::size_t chunk_size_ = 0;
   std::size_t chunk_pos_ = 0;
   std::uint64_t chunk_start_ = 0;   // file offset of the chunk's data
   std::uint64_t chunk_record_ = 0;  // file offset of the chunk's record

@@ -51,10 +51,15 @@ std::size_t BagSource::count(const std::string& topic) const {
   return 0;
 }
 
-RawMessage BagSource::keep(const Connection& c, double time, std::vector<std::uint8_t> data) {
+const Connection& BagSource::keep(const Connection& c) {
   // The scanner's connections die with it: each message points to a copy kept here.
-  auto it = connections_.emplace(std::pair(c.topic, c.md5), c).first;
-  return RawMessage{&it->second, time, std::move(data)};
+  return connections_.emplace(std::pair(c.topic, c.md5), c).first->second;
+}
+
+RawMessage BagSource::copyOf(const Connection& c, const ScannedMessage& m) {
+  std::shared_ptr<std::uint8_t[]> copy(new std::uint8_t[m.size]);
+  std::copy_n(m.bytes, m.size, copy.get());
+  return {&keep(c), m.time, copy, copy.get(), m.size};
 }
 
 std::vector<RawMessage> BagSource::first(const std::string& topic, std::size_t max) {
@@ -65,8 +70,9 @@ std::vector<RawMessage> BagSource::first(const std::string& topic, std::size_t m
   RecordScanner scanner(path_);
   ScannedMessage m;
   const auto wanted = [&](const Connection& c) { return c.topic == topic; };
+  // Copies of their own: these messages may be spread over many chunks.
   while (out.size() < want && scanner.next(m, wanted))
-    if (wanted(*m.connection)) out.push_back(keep(*m.connection, m.time, std::move(m.data)));
+    if (wanted(*m.connection)) out.push_back(copyOf(*m.connection, m));
   return out;  // damage before `want` messages: what came before it
 }
 
@@ -91,6 +97,7 @@ void BagSource::stream(const std::vector<std::string>& topics) {
   next_chunk_ = 0;
   pending_.clear();
   pending_bytes_ = 0;
+  chunks_.clear();
   stream_error_.clear();
 }
 
@@ -99,15 +106,28 @@ void BagSource::loadChunk(const ChunkSpan& chunk) {
     stream_error_ = scanner_->damage();
     return;
   }
+  chunks_.emplace_back(scanner_->chunkBuffer(), scanner_->chunkBytes());
   ScannedMessage m;
   const auto wanted = [&](const Connection& c) { return streamed_.count(c.topic) > 0; };
   while (scanner_->nextInOpenChunk(m, wanted)) {
     if (!wanted(*m.connection)) continue;
-    pending_bytes_ += m.data.size();
-    pending_.push_back({m.time_ns, loaded_++, keep(*m.connection, m.time, std::move(m.data))});
+    pending_bytes_ += m.size;
+    // Large messages (images, scans) stay in the chunk; small ones are copied out, so that
+    // one odometry message does not hold 768 kB of chunk for the seconds its topic spans.
+    RawMessage raw = m.size < kCopiedBelow
+                         ? copyOf(*m.connection, m)
+                         : RawMessage{&keep(*m.connection), m.time, m.chunk, m.bytes, m.size};
+    pending_.push_back({m.time_ns, loaded_++, std::move(raw)});
     std::push_heap(pending_.begin(), pending_.end(), Later{});
   }
   if (!scanner_->damage().empty()) stream_error_ = scanner_->damage();
+}
+
+std::size_t BagSource::liveChunkBytes() {
+  std::erase_if(chunks_, [](const auto& c) { return c.first.expired(); });
+  std::size_t bytes = 0;
+  for (const auto& c : chunks_) bytes += c.second;
+  return bytes;
 }
 
 std::optional<RawMessage> BagSource::next() {
@@ -126,7 +146,7 @@ std::optional<RawMessage> BagSource::next() {
   std::pop_heap(pending_.begin(), pending_.end(), Later{});
   RawMessage out = std::move(pending_.back().message);
   pending_.pop_back();
-  pending_bytes_ -= out.data.size();
+  pending_bytes_ -= out.size;
   return out;
 }
 

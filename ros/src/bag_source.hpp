@@ -22,10 +22,14 @@ struct Connection {
   std::string definition;  // the message definition text the recorder stored
 };
 
+// A serialized message. Its bytes stay where the chunk was decoded (the chunk lives while
+// a message from it does), so a 600 KB image is not copied on its way to a decoder.
 struct RawMessage {
-  const Connection* connection = nullptr;  // owned by the source
-  double bag_time = 0.0;                   // receive time, seconds
-  std::vector<std::uint8_t> data;          // the serialized message
+  const Connection* connection = nullptr;       // owned by the source
+  double bag_time = 0.0;                        // receive time, seconds
+  std::shared_ptr<const std::uint8_t[]> owner;  // the buffer `bytes` lies in
+  const std::uint8_t* bytes = nullptr;
+  std::size_t size = 0;
 };
 
 // A chunk record: where it is and the receive times of its messages (ns).
@@ -46,6 +50,7 @@ struct BagSummary {
 BagSummary readIndex(const std::string& path);
 
 class RecordScanner;
+struct ScannedMessage;
 
 class BagSource {
  public:
@@ -72,6 +77,8 @@ class BagSource {
   // Streamed messages decoded and waiting (the memory bound, for tests).
   std::size_t pending() const { return pending_.size(); }
   std::size_t pendingBytes() const { return pending_bytes_; }
+  // Bytes of the decoded chunks still alive (held by waiting or handed-out messages).
+  std::size_t liveChunkBytes();
 
  private:
   // A decoded message waiting for the merge; ordered by receive time, then topic (so the
@@ -87,7 +94,9 @@ class BagSource {
 
   void scanSummary();
   void loadChunk(const ChunkSpan& chunk);
-  RawMessage keep(const Connection& connection, double time, std::vector<std::uint8_t> data);
+  const Connection& keep(const Connection& connection);
+  RawMessage copyOf(const Connection& connection, const ScannedMessage& m);
+  static constexpr std::size_t kCopiedBelow = 64 * 1024;
   std::size_t count(const std::string& topic) const;
 
   std::string path_;
@@ -102,6 +111,7 @@ class BagSource {
   std::vector<Pending> pending_;  // a min-heap under Later
   std::uint64_t loaded_ = 0;      // messages decoded so far, for Pending::order
   std::size_t pending_bytes_ = 0;
+  std::vector<std::pair<std::weak_ptr<const std::uint8_t[]>, std::size_t>> chunks_;  // loaded
   std::string stream_error_;
 };
 
@@ -109,8 +119,8 @@ class BagSource {
 template <typename M>
 M decode(const RawMessage& raw) {
   M message;
-  ros::serialization::IStream stream(const_cast<std::uint8_t*>(raw.data.data()),
-                                     static_cast<std::uint32_t>(raw.data.size()));
+  ros::serialization::IStream stream(const_cast<std::uint8_t*>(raw.bytes),
+                                     static_cast<std::uint32_t>(raw.size));
   ros::serialization::deserialize(stream, message);
   return message;
 }

@@ -13,7 +13,7 @@ namespace {
   throw ConversionError("Image on " + topic + ": " + what);
 }
 
-void checkColorLayout(const msg::Image& image, const std::string& topic) {
+void checkColorLayout(const ImageView& image, const std::string& topic) {
   if (image.width == 0 || image.height == 0)
     fail(topic, "empty image " + std::to_string(image.width) + "x" + std::to_string(image.height));
   const std::uint64_t row = std::uint64_t{image.width} * 3;
@@ -21,10 +21,10 @@ void checkColorLayout(const msg::Image& image, const std::string& topic) {
     fail(topic, "step " + std::to_string(image.step) + " is shorter than a row of " +
                     std::to_string(image.width) + " pixels (" + std::to_string(row) + " bytes)");
   const std::uint64_t need = std::uint64_t{image.step} * image.height;
-  if (image.data.size() < need)
-    fail(topic, std::to_string(image.data.size()) + " bytes of data, " +
-                    std::to_string(image.width) + "x" + std::to_string(image.height) +
-                    " with step " + std::to_string(image.step) + " needs " + std::to_string(need));
+  if (image.size < need || image.data == nullptr)
+    fail(topic, std::to_string(image.size) + " bytes of data, " + std::to_string(image.width) +
+                    "x" + std::to_string(image.height) + " with step " +
+                    std::to_string(image.step) + " needs " + std::to_string(need));
 }
 
 std::uint16_t millimetres(float metres) {
@@ -45,29 +45,46 @@ msg::Image header(double stamp, const std::string& frame_id, int width, int heig
 
 }  // namespace
 
-DepthFrame toDepthFrame(const msg::Image& image, const std::string& topic, double depth_scale) {
+ImageView viewOf(const msg::Image& image) {
+  return {toSeconds(image.header.stamp),
+          toStd(image.encoding),
+          image.width,
+          image.height,
+          image.step,
+          image.is_bigendian != 0,
+          image.data.data(),
+          image.data.size()};
+}
+
+DepthFrame toDepthFrame(const ImageView& image, const std::string& topic, double depth_scale) {
   try {
-    return decodeDepth(toStd(image.encoding), static_cast<int>(image.width),
-                       static_cast<int>(image.height), image.step, image.data.data(),
-                       image.data.size(), image.is_bigendian != 0, toSeconds(image.header.stamp),
-                       depth_scale);
+    return decodeDepth(image.encoding, static_cast<int>(image.width),
+                       static_cast<int>(image.height), image.step, image.data, image.size,
+                       image.big_endian, image.stamp, depth_scale);
   } catch (const DepthFormatError& e) {
     throw ConversionError("Image on " + topic + ": " + e.what());
   }
 }
 
+DepthFrame toDepthFrame(const msg::Image& image, const std::string& topic, double depth_scale) {
+  return toDepthFrame(viewOf(image), topic, depth_scale);
+}
+
 ColorImage toColorImage(const msg::Image& image, const std::string& topic) {
+  return toColorImage(viewOf(image), topic);
+}
+
+ColorImage toColorImage(const ImageView& image, const std::string& topic) {
   const bool rgb = image.encoding == "rgb8";
   if (!rgb && image.encoding != "bgr8")
-    fail(topic,
-         "unsupported color encoding '" + toStd(image.encoding) + "' (expected rgb8 or bgr8)");
+    fail(topic, "unsupported color encoding '" + image.encoding + "' (expected rgb8 or bgr8)");
   checkColorLayout(image, topic);
   ColorImage out;
-  out.stamp = toSeconds(image.header.stamp);
+  out.stamp = image.stamp;
   out.image.create(static_cast<int>(image.height), static_cast<int>(image.width), CV_8UC3);
   const std::size_t row = std::size_t{image.width} * 3;
   for (std::uint32_t v = 0; v < image.height; ++v) {
-    const std::uint8_t* in = image.data.data() + std::size_t{v} * image.step;
+    const std::uint8_t* in = image.data + std::size_t{v} * image.step;
     std::uint8_t* dst = out.image.ptr<std::uint8_t>(static_cast<int>(v));
     if (!rgb) {
       std::memcpy(dst, in, row);

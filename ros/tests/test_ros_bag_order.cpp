@@ -57,7 +57,8 @@ TEST(RosBagOrder, TopicOrderedBagGivesTheSameTracksAsStampOrdered) {
 
 TEST(RosBagOrder, ChunksAreDecodedLazily) {
   // A topic-ordered bag holds each topic's chunks one after another; merging in stamp
-  // order keeps only the chunks that overlap the current time decoded, not the bag.
+  // order keeps only the chunks that overlap the current time decoded, not the bag. The
+  // messages point into their chunks: what is held is the chunks still referenced.
   TempDir dir;
   writeBag(dir.file("topic.bag"), officeMessages(), true);
   detail::BagSource source(dir.file("topic.bag"));
@@ -66,16 +67,17 @@ TEST(RosBagOrder, ChunksAreDecodedLazily) {
   std::size_t most = 0, total = 0, count = 0;
   double last = 0.0;
   while (auto m = source.next()) {
-    most = std::max(most, source.pendingBytes() + m->data.size());
+    most = std::max(most, source.liveChunkBytes());
     EXPECT_GE(m->bag_time, last);
     last = m->bag_time;
-    total += m->data.size();
+    total += m->size;
     ++count;
   }
   EXPECT_EQ(count, officeMessages().messages.size());
   // About one chunk per topic (rosbag's 768 kB, or one large message) at a time.
-  EXPECT_LT(most, total / 5) << "bytes decoded and waiting at once, of " << total;
-  std::cout << "most bytes waiting: " << most << " of " << total << "\n";
+  EXPECT_LT(most, total / 5) << "bytes of chunks decoded at once, of " << total;
+  EXPECT_EQ(source.liveChunkBytes(), 0u);  // every chunk released at the end
+  std::cout << "most bytes of chunks alive: " << most << " of " << total << "\n";
 }
 
 TEST(RosBagOrder, PosesFromTfGiveTheTracksOfOdometry) {

@@ -2,10 +2,13 @@
 // padding, rgb8 vs bgr8 channel order, unsupported encodings named with their topic.
 #include <gtest/gtest.h>
 
+#include <ros/serialization.h>
+
 #include <cstring>
 #include <limits>
 #include <opencv2/core.hpp>
 
+#include "image_wire.hpp"
 #include "lvdot_ros/image.hpp"
 
 using namespace lvdot;
@@ -135,4 +138,45 @@ TEST(RosImage, ColorRoundTripAndWrongTypesToWrite) {
   EXPECT_THROW(toDepthImage(d, "d"), ConversionError);
   c.image = cv::Mat(2, 2, CV_8UC1);
   EXPECT_THROW(toColorMessage(c, "c"), ConversionError);
+}
+
+namespace {
+
+std::vector<std::uint8_t> serialize(const msg::Image& m) {
+  std::vector<std::uint8_t> bytes(ros::serialization::serializationLength(m));
+  ros::serialization::OStream out(bytes.data(), static_cast<std::uint32_t>(bytes.size()));
+  ros::serialization::serialize(out, m);
+  return bytes;
+}
+
+}  // namespace
+
+// The bag reader decodes images in place from the serialized bytes: the same fields as
+// ROS deserialization, the pixels pointed to, never a read past the end.
+TEST(RosImage, ReadInPlaceMatchesTheMessage) {
+  msg::Image m = image("16UC1", 3, 2, 8);
+  m.header.frame_id = "camera_depth_optical_frame";
+  m.is_bigendian = 1;
+  const std::vector<std::uint8_t> bytes = serialize(m);
+  const ImageView view = detail::readImage(bytes.data(), bytes.size(), "/depth");
+  const ImageView want = viewOf(m);
+  EXPECT_EQ(view.stamp, want.stamp);
+  EXPECT_EQ(view.encoding, "16UC1");
+  EXPECT_EQ(view.width, 3u);
+  EXPECT_EQ(view.height, 2u);
+  EXPECT_EQ(view.step, 8u);
+  EXPECT_TRUE(view.big_endian);
+  ASSERT_EQ(view.size, m.data.size());
+  EXPECT_EQ(view.data, bytes.data() + bytes.size() - m.data.size());  // not a copy
+  EXPECT_EQ(std::memcmp(view.data, m.data.data(), view.size), 0);
+}
+
+TEST(RosImage, ReadInPlaceRejectsEveryTruncation) {
+  const std::vector<std::uint8_t> bytes = serialize(image("16UC1", 3, 2, 6));
+  for (std::size_t n = 0; n < bytes.size(); ++n) {
+    const std::string error = errorOf([&] { detail::readImage(bytes.data(), n, "/depth"); });
+    EXPECT_NE(error.find("Image on /depth: message of " + std::to_string(n) + " bytes ends inside"),
+              std::string::npos)
+        << n << ": " << error;
+  }
 }

@@ -4,6 +4,7 @@
 #include <cmath>
 #include <cstring>
 #include <utility>
+#include <vector>
 
 namespace lvdot {
 
@@ -55,6 +56,21 @@ float cleanMetres(float z) {
   return std::isfinite(z) && z > 0.0f ? z : 0.0f;
 }
 
+// The common case (a D435i's 16UC1 in host order) in a loop the compiler vectorizes: each
+// row is copied to an aligned buffer first (a row in a bag need not be 2-byte aligned), and
+// a unit count times a positive scale that cannot overflow needs no check (0 stays 0,
+// "no return").
+void decodeNative16(const std::uint8_t* data, std::size_t step, double depth_scale,
+                    cv::Mat& depth) {
+  std::vector<std::uint16_t> row(static_cast<std::size_t>(depth.cols));
+  const auto scale = static_cast<float>(depth_scale);
+  for (int v = 0; v < depth.rows; ++v) {
+    std::memcpy(row.data(), data + static_cast<std::size_t>(v) * step, row.size() * 2);
+    float* out = depth.ptr<float>(v);
+    for (std::size_t u = 0; u < row.size(); ++u) out[u] = static_cast<float>(row[u]) * scale;
+  }
+}
+
 }  // namespace
 
 DepthFrame decodeDepth(const std::string& encoding, int width, int height, std::size_t step,
@@ -70,6 +86,10 @@ DepthFrame decodeDepth(const std::string& encoding, int width, int height, std::
   frame.stamp = stamp;
   frame.depth.create(height, width, CV_32FC1);
   const auto scale = static_cast<float>(depth_scale);
+  if (bpp == 2 && !swap && std::isfinite(scale * 65535.0f)) {
+    decodeNative16(data, step, depth_scale, frame.depth);
+    return frame;
+  }
   for (int v = 0; v < height; ++v) {
     const std::uint8_t* in = data + static_cast<std::size_t>(v) * step;
     float* out = frame.depth.ptr<float>(v);

@@ -1,5 +1,7 @@
 #pragma once
 // sensor_msgs/Image ↔ lvdot::DepthFrame and lvdot::ColorImage.
+#include <cstddef>
+#include <cstdint>
 #include <string>
 
 #include "lvdot/core/types.hpp"
@@ -8,14 +10,30 @@
 
 namespace lvdot::ros1 {
 
+// A sensor_msgs/Image's fields, its pixels left where they are: in a message, or in a
+// bag's chunk (images are most of a bag's bytes; they are decoded straight from there).
+struct ImageView {
+  double stamp = 0.0;
+  std::string encoding;
+  std::uint32_t width = 0, height = 0, step = 0;
+  bool big_endian = false;
+  const std::uint8_t* data = nullptr;
+  std::size_t size = 0;
+};
+
+ImageView viewOf(const msg::Image& image);
+
 // 16UC1 (units of `depth_scale` metres) or 32FC1 (metres) through decodeDepth; its
 // DepthFormatError comes back as a ConversionError naming `topic`.
+DepthFrame toDepthFrame(const ImageView& image, const std::string& topic,
+                        double depth_scale = kDefaultDepthScale);
 DepthFrame toDepthFrame(const msg::Image& image, const std::string& topic,
                         double depth_scale = kDefaultDepthScale);
 
 // rgb8 or bgr8, rows `step` bytes apart, to a CV_8UC3 BGR image. Throws ConversionError
 // naming `topic` and the encoding for any other encoding, and for a bad size, step or
 // data length.
+ColorImage toColorImage(const ImageView& image, const std::string& topic);
 ColorImage toColorImage(const msg::Image& image, const std::string& topic);
 
 // 16UC1 millimetres, rounded; no return (0, NaN, negative) and depths beyond 65.535 m
