@@ -12,7 +12,10 @@ void BM_Yolo(benchmark::State& state) {
   lvdot::YoloConfig config;
   config.input_size = static_cast<int>(state.range(0));
   if (lvdot::findModelDir(config).empty()) {
-    state.SkipWithError("no YOLO model found; set LVDOT_MODEL_DIR");
+    // It ships in models/ beside the build and install trees: missing means a broken tree.
+    state.SkipWithError(
+        "no YOLO model found beside lvdot_bench (models/yolo-fastest-1.1) "
+        "nor in LVDOT_MODEL_DIR");
     return;
   }
   const lvdot::ColorImage image{0.0, cv::imread("/usr/share/darknet/data/person.jpg")};

@@ -122,6 +122,10 @@ TEST(RunAccounting, RealLuminarBagWithOdometryOnAnotherClockSaysSoAndRunsStatic)
   EXPECT_EQ(summary["pose_source"], "static");
   EXPECT_EQ(summary["frames"]["lidar"], "luminar_lidar");
   EXPECT_EQ(summary["frames"]["world"], "map");
+  // Its points carry time_sec/time_nsec: each scan is deskewed, every point with a pose.
+  EXPECT_EQ(summary["deskew"]["scans"], 5);
+  EXPECT_GT(summary["deskew"]["points"].get<long>(), 1000);
+  EXPECT_EQ(summary["deskew"]["fallback_points"], 0);
   std::ifstream tracks(dir.file("static/tracks.jsonl"));
   std::string first;
   ASSERT_TRUE(std::getline(tracks, first));
