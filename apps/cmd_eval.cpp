@@ -15,6 +15,7 @@ namespace {
 struct EvalArgs {
   std::string truth, tracks;
   bool json = false;
+  bool all_obstacles = false;
   double max_gap = 0.06;
 };
 
@@ -28,6 +29,7 @@ int runEval(const EvalArgs& a) {
               << report.lines << " in " << a.tracks << "\n";
   EvalOptions options;
   options.max_stamp_gap = a.max_gap;
+  options.all_obstacles = a.all_obstacles;
   const EvalResult result = evaluate(truth.frames, tracks, options);
   if (a.json)
     std::cout << toJson(result).dump(2) << "\n";
@@ -43,6 +45,8 @@ Command addEvalCommand(CLI::App& app) {
   app.add_option("--truth", a->truth, "truth.json (FORMATS.md §5)")->required();
   app.add_option("--tracks", a->tracks, "tracks.jsonl (FORMATS.md §4)")->required();
   app.add_flag("--json", a->json, "print the metrics as JSON");
+  app.add_flag("--all-obstacles", a->all_obstacles,
+               "score every obstacle, not only dynamic ones (another detector's boxes)");
   app.add_option("--max-gap", a->max_gap, "s, truth frame to nearest output frame")
       ->capture_default_str()
       ->check(CLI::PositiveNumber);

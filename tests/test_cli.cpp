@@ -10,6 +10,8 @@
 #include <string>
 
 #include "cli_fixtures.hpp"
+#include "lvdot/io/tracks_jsonl.hpp"
+#include "lvdot/io/truth_json.hpp"
 
 using lvdot::test::Result;
 using lvdot::test::run;
@@ -71,6 +73,27 @@ TEST(Cli, EvalReportsMissingFilesAndBadLines) {
   const Result r = run("eval --truth " + dir + "/truth.json --tracks " + dir + "/tracks.jsonl");
   EXPECT_EQ(r.code, 0);
   EXPECT_NE(r.output.find("skipped 1 malformed line"), std::string::npos) << r.output;
+}
+
+TEST(Cli, EvalAllObstaclesScoresStaticBoxes) {
+  // One truth object covered by a static box: a miss by default, a hit with the flag.
+  const std::string dir = tempDir("eval_all");
+  lvdot::TruthObject person;
+  person.id = 1;
+  person.box = lvdot::Box3{Eigen::Vector3d(2, 0, 0.9), Eigen::Vector3d(0.5, 0.5, 1.8)};
+  lvdot::writeTruth(dir + "/truth.json", {lvdot::TruthFrame{10.0, {person}}});
+  lvdot::Obstacle obstacle;
+  obstacle.id = 7;
+  obstacle.box = person.box;
+  obstacle.dynamic = false;
+  lvdot::TracksWriter(dir + "/tracks.jsonl").write(lvdot::ObstacleFrame{10.0, "world", {obstacle}});
+  const std::string files = " --truth " + dir + "/truth.json --tracks " + dir + "/tracks.jsonl";
+  const Result dynamic_only = run("eval --json" + files);
+  const Result all = run("eval --json --all-obstacles" + files);
+  ASSERT_EQ(dynamic_only.code, 0) << dynamic_only.output;
+  ASSERT_EQ(all.code, 0) << all.output;
+  EXPECT_EQ(nlohmann::json::parse(dynamic_only.output)["thresholds"][0]["tp"], 0);
+  EXPECT_EQ(nlohmann::json::parse(all.output)["thresholds"][0]["tp"], 1);
 }
 
 TEST(Cli, CameraDemoWritesDebugImages) {

@@ -81,6 +81,24 @@ TEST(EvalMetrics, StaticPredictionIgnored) {
   EXPECT_EQ(r.fn, 1);
 }
 
+TEST(EvalMetrics, AllObstaclesScoresStaticOnes) {
+  // The static box on object 1 is a TP and the far static box an FP once every obstacle
+  // is scored; the dynamic far box is an FP either way.
+  const std::vector<TruthFrame> truth{{1.0, {object(1, box(0.0))}}};
+  const std::vector<ObstacleFrame> out{
+      outputFrame(1.0, {prediction(1, box(0.0), /*dynamic=*/false), prediction(2, box(9.0), false),
+                        prediction(3, box(20.0))})};
+  EXPECT_EQ(at(evaluate(truth, out), 0.3).fp, 1);
+  EvalOptions all;
+  all.all_obstacles = true;
+  const EvalResult r = evaluate(truth, out, all);
+  const ThresholdResult& t = at(r, 0.3);
+  EXPECT_EQ(t.tp, 1);
+  EXPECT_EQ(t.fp, 2);
+  EXPECT_EQ(t.fn, 0);
+  EXPECT_DOUBLE_EQ(r.mota, 1.0 - 2.0);
+}
+
 TEST(EvalMetrics, PredictionOnHiddenObjectCountsNeitherWay) {
   const std::vector<TruthFrame> truth{
       {1.0, {object(1, box(0.0), /*observable=*/false), object(2, box(5.0))}}};

@@ -48,11 +48,12 @@ long countObservable(const TruthFrame& frame) {
   return n;
 }
 
-std::vector<Obstacle> dynamicObstacles(const ObstacleFrame* frame) {
+// The obstacles of `frame` that are scored as predictions: the dynamic ones, or all.
+std::vector<Obstacle> scoredObstacles(const ObstacleFrame* frame, bool all) {
   std::vector<Obstacle> out;
   if (frame == nullptr) return out;
   for (const Obstacle& o : frame->obstacles)
-    if (o.dynamic) out.push_back(o);
+    if (all || o.dynamic) out.push_back(o);
   return out;
 }
 
@@ -110,7 +111,8 @@ EvalResult evaluate(const std::vector<TruthFrame>& truth, const std::vector<Obst
     if (k < 0) ++result.frames_without_output;
     // Without an output frame the prediction list is empty: every observable object is a
     // miss and nothing else counts.
-    const std::vector<Obstacle> predictions = dynamicObstacles(k < 0 ? nullptr : &output[k]);
+    const std::vector<Obstacle> predictions =
+        scoredObstacles(k < 0 ? nullptr : &output[k], options.all_obstacles);
     for (std::size_t i = 0; i < main.size(); ++i)
       main[i].add(matchFrame(predictions, frame.objects, options.thresholds[i]));
     for (std::size_t i = 0; i < curve.size(); ++i)

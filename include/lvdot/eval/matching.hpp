@@ -34,7 +34,7 @@ struct FrameMatch {
   double distance_sum = 0.0;               // summed centre distance of the true positives
 };
 
-// Matches the given predictions (already filtered to dynamic ones) to the truth objects
+// Matches the given predictions (already filtered to the scored ones) to the truth objects
 // one-to-one: most pairs with IoU >= tau, then the largest summed IoU (Hungarian
 // assignment). Pairs with IoU 0 never match, even for tau <= 0.
 FrameMatch matchFrame(const std::vector<Obstacle>& predictions,

@@ -3,7 +3,8 @@
 //
 // Per truth frame the output frame with the nearest stamp within `max_stamp_gap` is used,
 // literally: one output frame may serve several truth frames when truth is denser than
-// output. Only output obstacles with dynamic == true take part.
+// output. Only output obstacles with dynamic == true take part, unless
+// EvalOptions::all_obstacles.
 #include <nlohmann/json_fwd.hpp>
 #include <vector>
 
@@ -16,6 +17,9 @@ struct EvalOptions {
   std::vector<double> thresholds{0.3, 0.5, 0.7};  // IoU thresholds of the main table
   std::vector<double> curve = defaultCurve();     // IoU thresholds of the F1 curve
   double mot_iou = 0.3;                           // IoU threshold of MOTA and ID switches
+  // Score every output obstacle, not only the dynamic ones: for another detector's boxes
+  // (`lvdot run --det3d`), whose dynamic flag says nothing about the truth's objects.
+  bool all_obstacles = false;
 
   static std::vector<double> defaultCurve();  // 0.05, 0.10, ..., 0.95
 };
