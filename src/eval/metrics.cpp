@@ -103,6 +103,7 @@ EvalResult evaluate(const std::vector<TruthFrame>& truth, const std::vector<Obst
   std::vector<Tally> main(options.thresholds.size()), curve(options.curve.size());
   Tally mot;
   std::map<int, int> last_match;
+  TrackQualityCounter quality;
   const StampIndex index(output);
   for (const TruthFrame& frame : truth) {
     ++result.frames;
@@ -120,7 +121,9 @@ EvalResult evaluate(const std::vector<TruthFrame>& truth, const std::vector<Obst
     const FrameMatch m = matchFrame(predictions, frame.objects, options.mot_iou);
     mot.add(m);
     result.id_switches += countSwitches(m, predictions, frame.objects, last_match);
+    quality.addFrame(m, frame.objects);
   }
+  result.tracks = quality.result();
   for (std::size_t i = 0; i < main.size(); ++i)
     result.main.push_back(main[i].result(options.thresholds[i]));
   for (std::size_t i = 0; i < curve.size(); ++i)
@@ -176,6 +179,7 @@ EvalResult combine(const std::vector<EvalResult>& runs) {
   long errors = 0;
   for (const EvalResult& r : runs) {
     out.id_switches += r.id_switches;
+    out.tracks = out.tracks + r.tracks;
     out.gt_objects += r.gt_objects;
     out.frames += r.frames;
     out.frames_without_output += r.frames_without_output;
@@ -198,6 +202,7 @@ nlohmann::json toJson(const EvalResult& result) {
   nlohmann::json main = nlohmann::json::array(), curve = nlohmann::json::array();
   for (const ThresholdResult& r : result.main) main.push_back(thresholdJson(r));
   for (const ThresholdResult& r : result.curve) curve.push_back(thresholdJson(r));
+  const TrackQuality& q = result.tracks;
   return nlohmann::json{{"thresholds", main},
                         {"curve", curve},
                         {"mot_iou", result.mot_iou},
@@ -205,7 +210,12 @@ nlohmann::json toJson(const EvalResult& result) {
                         {"id_switches", result.id_switches},
                         {"gt_objects", result.gt_objects},
                         {"frames", result.frames},
-                        {"frames_without_output", result.frames_without_output}};
+                        {"frames_without_output", result.frames_without_output},
+                        {"fragmentations", q.fragmentations},
+                        {"mostly_tracked", q.mostly_tracked},
+                        {"partially_tracked", q.partially_tracked},
+                        {"mostly_lost", q.mostly_lost},
+                        {"truth_tracks", q.truth_tracks}};
 }
 
 }  // namespace lvdot

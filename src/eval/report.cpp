@@ -50,7 +50,12 @@ std::string formatTable(const EvalResult& r) {
            "\n";
   }
   out += "MOTA (IoU " + num(r.mot_iou, 0, 2) + ") " + num(r.mota, 0) + "  ID switches " +
-         std::to_string(r.id_switches) + "\n";
+         std::to_string(r.id_switches) + "  fragmentations " +
+         std::to_string(r.tracks.fragmentations) + "\n";
+  out += std::to_string(r.tracks.truth_tracks) +
+         " truth tracks: " + std::to_string(r.tracks.mostly_tracked) + " mostly tracked, " +
+         std::to_string(r.tracks.partially_tracked) + " partially tracked, " +
+         std::to_string(r.tracks.mostly_lost) + " mostly lost\n";
   out += std::to_string(r.frames) + " truth frames (" + std::to_string(r.frames_without_output) +
          " without output), " + std::to_string(r.gt_objects) + " observable objects\n";
   return out;

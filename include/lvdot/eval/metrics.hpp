@@ -9,6 +9,7 @@
 #include <vector>
 
 #include "lvdot/core/types.hpp"
+#include "lvdot/eval/track_quality.hpp"
 
 namespace lvdot {
 
@@ -39,6 +40,7 @@ struct EvalResult {
   double mot_iou = 0.3;
   double mota = 0.0;  // 1 - (FN + FP + IDSW) / GT at mot_iou; NaN when GT == 0
   long id_switches = 0;
+  TrackQuality tracks;  // fragmentations, MT / PT / ML at mot_iou
   long gt_objects = 0;  // observable truth objects summed over frames
   long frames = 0;      // truth frames
   long frames_without_output = 0;
@@ -51,7 +53,8 @@ EvalResult evaluate(const std::vector<TruthFrame>& truth, const std::vector<Obst
                     const EvalOptions& options = {});
 
 // Several runs scored as one (counts summed, rates recomputed): for results over seeds or
-// scenarios. The runs must share their thresholds.
+// scenarios. The runs must share their thresholds. Their truth tracks and prediction ids
+// stay apart (a run's id 3 is not another run's id 3).
 EvalResult combine(const std::vector<EvalResult>& runs);
 
 // The result at IoU threshold `iou` from `main` (or `curve`), or nullptr.
@@ -59,7 +62,8 @@ const ThresholdResult* findThreshold(const EvalResult& result, double iou);
 
 // Stable field names: {"thresholds": [{"iou", "precision", "recall", "f1",
 // "position_error", "tp", "fp", "fn"}], "curve": [...], "mot_iou", "mota", "id_switches",
-// "gt_objects", "frames", "frames_without_output"}. NaN is written as null.
+// "gt_objects", "frames", "frames_without_output", "fragmentations", "mostly_tracked",
+// "partially_tracked", "mostly_lost", "truth_tracks"}. NaN is written as null.
 nlohmann::json toJson(const EvalResult& result);
 
 }  // namespace lvdot

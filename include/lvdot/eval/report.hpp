@@ -8,8 +8,9 @@
 
 namespace lvdot {
 
-// One run: P / R / F1 / position error / TP / FP / FN per main threshold, then MOTA and
-// ID switches. Undefined values (NaN) print as "-".
+// One run: P / R / F1 / position error / TP / FP / FN per main threshold, then MOTA, ID
+// switches, fragmentations and the mostly tracked / partially tracked / mostly lost
+// counts. Undefined values (NaN) print as "-".
 std::string formatTable(const EvalResult& result);
 
 // One row per method or mode: P, R, F1 at each main threshold of the first result (looked
