@@ -77,6 +77,12 @@ nlohmann::json numberOrNull(double v) {
   return std::isfinite(v) ? nlohmann::json(v) : nullptr;
 }
 
+nlohmann::json alphaJson(const HotaAlpha& a) {
+  return nlohmann::json{{"alpha", a.alpha}, {"hota", a.hota()}, {"deta", a.deta()},
+                        {"assa", a.assa()}, {"tp", a.tp},       {"fn", a.fn},
+                        {"fp", a.fp}};
+}
+
 nlohmann::json thresholdJson(const ThresholdResult& r) {
   return nlohmann::json{{"iou", r.iou},
                         {"precision", r.precision},
@@ -104,6 +110,8 @@ EvalResult evaluate(const std::vector<TruthFrame>& truth, const std::vector<Obst
   Tally mot;
   std::map<int, int> last_match;
   TrackQualityCounter quality;
+  std::vector<HotaFrame> hota_frames;
+  hota_frames.reserve(truth.size());
   const StampIndex index(output);
   for (const TruthFrame& frame : truth) {
     ++result.frames;
@@ -122,8 +130,10 @@ EvalResult evaluate(const std::vector<TruthFrame>& truth, const std::vector<Obst
     mot.add(m);
     result.id_switches += countSwitches(m, predictions, frame.objects, last_match);
     quality.addFrame(m, frame.objects);
+    hota_frames.push_back(hotaFrame(predictions, frame.objects));
   }
   result.tracks = quality.result();
+  result.hota = computeHota(hota_frames);
   for (std::size_t i = 0; i < main.size(); ++i)
     result.main.push_back(main[i].result(options.thresholds[i]));
   for (std::size_t i = 0; i < curve.size(); ++i)
@@ -177,9 +187,11 @@ EvalResult combine(const std::vector<EvalResult>& runs) {
   out.main = sumLists(runs, &EvalResult::main);
   out.curve = sumLists(runs, &EvalResult::curve);
   long errors = 0;
+  std::vector<const HotaResult*> hota;
   for (const EvalResult& r : runs) {
     out.id_switches += r.id_switches;
     out.tracks = out.tracks + r.tracks;
+    hota.push_back(&r.hota);
     out.gt_objects += r.gt_objects;
     out.frames += r.frames;
     out.frames_without_output += r.frames_without_output;
@@ -188,6 +200,7 @@ EvalResult combine(const std::vector<EvalResult>& runs) {
   out.mota = out.gt_objects > 0 ? 1.0 - static_cast<double>(errors + out.id_switches) /
                                             static_cast<double>(out.gt_objects)
                                 : kNaN;
+  out.hota = combineHota(hota);
   return out;
 }
 
@@ -199,9 +212,11 @@ const ThresholdResult* findThreshold(const EvalResult& result, double iou) {
 }
 
 nlohmann::json toJson(const EvalResult& result) {
-  nlohmann::json main = nlohmann::json::array(), curve = nlohmann::json::array();
+  nlohmann::json main = nlohmann::json::array(), curve = nlohmann::json::array(),
+                 alphas = nlohmann::json::array();
   for (const ThresholdResult& r : result.main) main.push_back(thresholdJson(r));
   for (const ThresholdResult& r : result.curve) curve.push_back(thresholdJson(r));
+  for (const HotaAlpha& a : result.hota.alphas) alphas.push_back(alphaJson(a));
   const TrackQuality& q = result.tracks;
   return nlohmann::json{{"thresholds", main},
                         {"curve", curve},
@@ -215,7 +230,11 @@ nlohmann::json toJson(const EvalResult& result) {
                         {"mostly_tracked", q.mostly_tracked},
                         {"partially_tracked", q.partially_tracked},
                         {"mostly_lost", q.mostly_lost},
-                        {"truth_tracks", q.truth_tracks}};
+                        {"truth_tracks", q.truth_tracks},
+                        {"hota", numberOrNull(result.hota.hota)},
+                        {"deta", numberOrNull(result.hota.deta)},
+                        {"assa", numberOrNull(result.hota.assa)},
+                        {"hota_alphas", alphas}};
 }
 
 }  // namespace lvdot

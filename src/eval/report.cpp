@@ -56,6 +56,11 @@ std::string formatTable(const EvalResult& r) {
          " truth tracks: " + std::to_string(r.tracks.mostly_tracked) + " mostly tracked, " +
          std::to_string(r.tracks.partially_tracked) + " partially tracked, " +
          std::to_string(r.tracks.mostly_lost) + " mostly lost\n";
+  // AssA at alpha 0.5 beside the mean: the association of boxes that overlap well.
+  const HotaAlpha* half = findAlpha(r.hota, 0.5);
+  const double assa_half = half && std::isfinite(r.hota.assa) ? half->assa() : std::nan("");
+  out += "HOTA " + num(r.hota.hota, 0) + "  DetA " + num(r.hota.deta, 0) + "  AssA " +
+         num(r.hota.assa, 0) + "  (AssA@0.5 " + num(assa_half, 0) + ")\n";
   out += std::to_string(r.frames) + " truth frames (" + std::to_string(r.frames_without_output) +
          " without output), " + std::to_string(r.gt_objects) + " observable objects\n";
   return out;

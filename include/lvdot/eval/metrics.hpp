@@ -1,5 +1,7 @@
 #pragma once
-// Detection and tracking metrics of FORMATS.md §6 (the LV-DOT paper's Table I, Fig. 6).
+// Detection and tracking metrics of FORMATS.md §6 (the LV-DOT paper's Table I, Fig. 6),
+// with CLEAR-MOT's fragmentations and MT / PT / ML (track_quality.hpp) and HOTA (hota.hpp)
+// beside MOTA so that association shows on its own.
 //
 // Per truth frame the output frame with the nearest stamp within `max_stamp_gap` is used,
 // literally: one output frame may serve several truth frames when truth is denser than
@@ -9,6 +11,7 @@
 #include <vector>
 
 #include "lvdot/core/types.hpp"
+#include "lvdot/eval/hota.hpp"
 #include "lvdot/eval/track_quality.hpp"
 
 namespace lvdot {
@@ -41,6 +44,7 @@ struct EvalResult {
   double mota = 0.0;  // 1 - (FN + FP + IDSW) / GT at mot_iou; NaN when GT == 0
   long id_switches = 0;
   TrackQuality tracks;  // fragmentations, MT / PT / ML at mot_iou
+  HotaResult hota;      // independent of mot_iou
   long gt_objects = 0;  // observable truth objects summed over frames
   long frames = 0;      // truth frames
   long frames_without_output = 0;
@@ -54,7 +58,8 @@ EvalResult evaluate(const std::vector<TruthFrame>& truth, const std::vector<Obst
 
 // Several runs scored as one (counts summed, rates recomputed): for results over seeds or
 // scenarios. The runs must share their thresholds. Their truth tracks and prediction ids
-// stay apart (a run's id 3 is not another run's id 3).
+// stay apart (a run's id 3 is not another run's id 3); HOTA is combined as TrackEval
+// combines sequences.
 EvalResult combine(const std::vector<EvalResult>& runs);
 
 // The result at IoU threshold `iou` from `main` (or `curve`), or nullptr.
@@ -63,7 +68,9 @@ const ThresholdResult* findThreshold(const EvalResult& result, double iou);
 // Stable field names: {"thresholds": [{"iou", "precision", "recall", "f1",
 // "position_error", "tp", "fp", "fn"}], "curve": [...], "mot_iou", "mota", "id_switches",
 // "gt_objects", "frames", "frames_without_output", "fragmentations", "mostly_tracked",
-// "partially_tracked", "mostly_lost", "truth_tracks"}. NaN is written as null.
+// "partially_tracked", "mostly_lost", "truth_tracks", "hota", "deta", "assa",
+// "hota_alphas": [{"alpha", "hota", "deta", "assa", "tp", "fn", "fp"}]}. NaN is written
+// as null.
 nlohmann::json toJson(const EvalResult& result);
 
 }  // namespace lvdot

@@ -10,7 +10,7 @@ namespace lvdot {
 
 // One run: P / R / F1 / position error / TP / FP / FN per main threshold, then MOTA, ID
 // switches, fragmentations and the mostly tracked / partially tracked / mostly lost
-// counts. Undefined values (NaN) print as "-".
+// counts, HOTA / DetA / AssA (and AssA at alpha 0.5). Undefined values (NaN) print as "-".
 std::string formatTable(const EvalResult& result);
 
 // One row per method or mode: P, R, F1 at each main threshold of the first result (looked
