@@ -1,5 +1,6 @@
 // `lvdot sim`: a simulated scenario written as a ROS1 bag (the sensors on the default
-// topics, camera_info, odometry, tf_static), with its truth and its 2D person boxes.
+// topics, camera_info, odometry, tf_static), with its truth, its 2D person boxes, and the
+// 3D boxes a learned detector would give (det3d.jsonl; det3d_clean.jsonl without noise).
 #include <filesystem>
 #include <fstream>
 #include <iostream>
@@ -8,7 +9,9 @@
 #include "commands.hpp"
 #include "lvdot/io/config_yaml.hpp"
 #include "lvdot/io/det2d_jsonl.hpp"
+#include "lvdot/io/tracks_jsonl.hpp"
 #include "lvdot/io/truth_json.hpp"
+#include "lvdot/sim/box_detector.hpp"
 #include "lvdot/sim/simulator.hpp"
 #include "lvdot_ros/bag_writer.hpp"
 
@@ -25,6 +28,29 @@ struct SimCommandOptions {
   double camera_rate = 15.0;  // depth and color frames per second
   bool compressed = false;    // images as image_transport's compressed topics
 };
+
+void writeLines(const std::string& path, const std::vector<DetectionFrame>& frames) {
+  std::ofstream out(path);
+  for (const DetectionFrame& f : frames) out << toDet3dLine(f) << "\n";
+  out.close();
+  if (!out) throw std::runtime_error(path + ": write failed");
+}
+
+// det3d.jsonl from the simulated learned detector, det3d_clean.jsonl from the truth alone:
+// the same tracker on both shows what the detector's noise costs it.
+void writeBoxes(const std::string& dir, const sim::Simulator& simulator, std::uint64_t seed) {
+  sim::BoxDetector detector(sim::BoxDetectorOptions{}, seed);
+  std::vector<DetectionFrame> noisy, clean;
+  const auto& truth = simulator.truth();
+  for (std::size_t k = 0; k < truth.size(); ++k) {
+    const double t = simulator.timeOf(sim::Simulator::kLidar, static_cast<std::int64_t>(k));
+    const Pose body = simulator.world().robotPose(t);
+    noisy.push_back(detector.detect(truth[k], body.translation()));
+    clean.push_back(sim::truthBoxes(truth[k]));
+  }
+  writeLines(dir + "/det3d.jsonl", noisy);
+  writeLines(dir + "/det3d_clean.jsonl", clean);
+}
 
 int runSim(const SimCommandOptions& o) {
   const Config config = o.config.empty() ? Config{} : loadConfig(o.config);
@@ -46,10 +72,12 @@ int runSim(const SimCommandOptions& o) {
   det2d.close();
   if (!det2d) throw std::runtime_error(det2d_path + ": write failed");
   writeTruth(o.out + "/truth.json", simulator.truth(), simulator.meta());
+  writeBoxes(o.out, simulator, o.seed);
   std::cout << "lvdot sim: scenario " << o.scenario << ", seed " << o.seed << ", " << o.duration
             << " s: " << summary.scans << " LiDAR scans, " << summary.depth_frames
             << " depth frames, " << summary.odometry << " odometry, " << summary.detections
-            << " frames of 2D boxes\nwrote " << o.out << "/{scene.bag, truth.json, det2d.jsonl}\n";
+            << " frames of 2D boxes\nwrote " << o.out
+            << "/{scene.bag, truth.json, det2d.jsonl, det3d.jsonl, det3d_clean.jsonl}\n";
   return 0;
 }
 

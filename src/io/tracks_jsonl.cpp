@@ -140,7 +140,8 @@ Detection parseBox(const json& j) {
   d.box.size = jf::vec3(j, "size");
   d.visible = d.box;
   d.score = jf::numberOr(j, "score", 1.0);
-  d.person = jf::stringOr(j, "class", "person") == "person";
+  d.cls = jf::stringOr(j, "class", "person");
+  d.person = d.cls == "person";
   return d;
 }
 
@@ -208,7 +209,9 @@ std::string toDet3dLine(const DetectionFrame& frame, const std::string& frame_id
     boxes.push_back(json{{"center", toJson(d.box.center)},
                          {"size", toJson(d.box.size)},
                          {"score", d.score},
-                         {"class", d.person ? "person" : "object"}});
+                         {"class", !d.cls.empty() ? d.cls
+                                   : d.person     ? "person"
+                                                  : "object"}});
   }
   const json j{{"stamp", frame.stamp}, {"frame_id", frame_id}, {"boxes", boxes}};
   return j.dump(-1, ' ', false, json::error_handler_t::replace);

@@ -60,6 +60,7 @@ struct Detection {
   std::uint8_t sources = 0;
   bool person = false;  // confirmed by a 2D person box
   double score = 1.0;
+  std::string cls;  // another detector's class (det3d.jsonl); "" for lvdot's own clusters
 };
 
 struct DetectionFrame {
