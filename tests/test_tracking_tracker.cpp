@@ -101,10 +101,13 @@ TEST(TrackingTracker, CoastsThroughOcclusionAndKeepsId) {
 }
 
 // Hidden for good: reported while coasting for coast_output_frames = 2 frames, alive but
-// unreported up to max_missed = 8, gone on the 9th; a detection at the same place afterwards
-// is a new track.
-TEST(TrackingTracker, DiesAfterMaxMissed) {
+// unreported up to max_coast_seconds = 0.85 s (8 frames at 10 Hz), gone on the 9th; a
+// detection at the same place afterwards is a new track.
+TEST(TrackingTracker, DiesAfterMaxCoastSeconds) {
   const TrackerConfig cfg;
+  const int max_missed = 8;
+  ASSERT_GT(cfg.max_coast_seconds, 0.1 * max_missed);
+  ASSERT_LT(cfg.max_coast_seconds, 0.1 * (max_missed + 1));
   Tracker tracker(cfg);
   Rng rng(9);
   const Eigen::Vector3d p(1, 2, 0.85);
@@ -113,13 +116,13 @@ TEST(TrackingTracker, DiesAfterMaxMissed) {
     Frame f = makeFrame(0.1 * i, {{p}}, rng);
     id = tracker.update(f.detections, &f.scene).obstacles.at(0).id;
   }
-  for (int m = 1; m <= cfg.max_missed + 1; ++m) {
+  for (int m = 1; m <= max_missed + 1; ++m) {
     Frame f = makeFrame(0.1 * (9 + m), {}, rng);
     const ObstacleFrame out = tracker.update(f.detections, &f.scene);
     if (m <= cfg.coast_output_frames) {
       ASSERT_EQ(out.obstacles.size(), 1u) << "missed " << m;
       EXPECT_EQ(out.obstacles[0].id, id);
-    } else if (m <= cfg.max_missed) {
+    } else if (m <= max_missed) {
       EXPECT_TRUE(out.obstacles.empty()) << "missed " << m;
       ASSERT_EQ(tracker.tracks().size(), 1u) << "missed " << m;
       EXPECT_EQ(tracker.tracks()[0].id(), id);

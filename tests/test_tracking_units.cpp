@@ -20,11 +20,11 @@ namespace {
 const FeatureWeights kWeights = AssociationConfig{}.feature_weights;
 
 FeatureInput person(const Eigen::Vector3d& c) {
-  return FeatureInput{c, {0.5, 0.5, 1.7}, 50.0, {0.1, 0.1, 0.4}};
+  return FeatureInput{c, {0.5, 0.5, 1.7}, 50.0, {0.1, 0.1, 0.4}, ""};
 }
 
 Measurement at(const Eigen::Vector3d& c) {
-  return Measurement{Box3{c, {0.5, 0.5, 1.7}}, 50.0, {0.1, 0.1, 0.4}, false};
+  return Measurement{Box3{c, {0.5, 0.5, 1.7}}, 50.0, {0.1, 0.1, 0.4}, false, 1.0, ""};
 }
 
 }  // namespace

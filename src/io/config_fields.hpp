@@ -237,8 +237,8 @@ void visitFusion(FusionConfig& c, V& v) {
 
 template <class V>
 void visitTracker(TrackerConfig& c, V& v) {
-  v.field("max_missed", c.max_missed, "frames a track coasts on prediction before it dies",
-          Range{0, 1000});
+  v.field("max_coast_seconds", c.max_coast_seconds,
+          "s a track coasts on prediction after its last match before it dies", kNonNegative);
   v.field("size_window", c.size_window, "output size = median of this many recent sizes",
           Range{1, 1000});
   v.field("output_coasting", c.output_coasting, "report tracks while they coast");
@@ -249,6 +249,12 @@ void visitTracker(TrackerConfig& c, V& v) {
   v.field("coast_constant_velocity", c.coast_constant_velocity,
           "drop the acceleration while coasting");
   v.field("max_tracks", c.max_tracks, "hard bound on live tracks", Range{1, 100000});
+  v.field("low_score", c.low_score, "boxes scoring below this are dropped", kUnit);
+  v.field("high_score", c.high_score,
+          "boxes below this are matched second, to known tracks only, and start none", kUnit);
+  v.field("confirm_hits", c.confirm_hits, "detections before a track is reported", Range{1, 1000});
+  v.field("birth_clearance", c.birth_clearance,
+          "m, no track is born this close to a live track's prediction", kNonNegative);
 }
 
 template <class V>
@@ -265,6 +271,13 @@ void visitAssociation(AssociationConfig& c, V& v) {
           "pos(3), dim(3), len, std(3) weights of the cosine similarity", kNonNegative);
   v.field("min_similarity", c.min_similarity, "pairs below this are never matched",
           Range{-1.0, 1.0});
+  v.field("box_gate", c.box_gate, "m, planar centre gate of boxes without points", kPositive);
+  v.field("box_gate_per_second", c.box_gate_per_second,
+          "m the box gate grows per second the track is unseen", kNonNegative);
+  v.field("box_gate_max", c.box_gate_max, "m, cap of the box gate", kPositive);
+  v.field("box_min_iou", c.box_min_iou, "3D IoU a box pair needs (0: no IoU gate)", kUnit);
+  v.field("box_size_weight", c.box_size_weight,
+          "cost per unit of relative size change of a box pair", kNonNegative);
 }
 
 template <class V>

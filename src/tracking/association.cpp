@@ -4,6 +4,7 @@
 #include <cmath>
 
 #include "lvdot/core/assignment.hpp"
+#include "lvdot/core/box.hpp"
 
 namespace lvdot {
 
@@ -25,6 +26,26 @@ bool insideGates(const AssociationConfig& config, const TrackCandidate& track,
   return size_diff <= config.gate_size;
 }
 
+double boxCost(const AssociationConfig& config, const TrackCandidate& track,
+               const FeatureInput& detection) {
+  const Eigen::Vector2d d = (detection.center - track.expected.center).head<2>();
+  const double unseen =
+      std::isfinite(track.unseen_seconds) ? std::max(track.unseen_seconds, 0.0) : 0.0;
+  const double gate =
+      std::min(config.box_gate + config.box_gate_per_second * unseen, config.box_gate_max);
+  const double distance = d.norm();
+  if (!(distance <= gate)) return kForbidden;  // also rejects NaN
+  const Box3 a{track.expected.center, track.expected.size}, b{detection.center, detection.size};
+  if (config.box_min_iou > 0.0 && !(iou(a, b) >= config.box_min_iou)) return kForbidden;
+  double change = 0.0;
+  for (int i = 0; i < 3; ++i) {
+    const double big = std::max(track.expected.size[i], detection.size[i]);
+    if (big > 0.0)
+      change = std::max(change, std::abs(track.expected.size[i] - detection.size[i]) / big);
+  }
+  return (distance / gate) * (distance / gate) + config.box_size_weight * change;
+}
+
 Eigen::MatrixXd associationCost(const AssociationConfig& config,
                                 const std::vector<TrackCandidate>& tracks,
                                 const std::vector<FeatureInput>& detections, double dt) {
@@ -35,6 +56,14 @@ Eigen::MatrixXd associationCost(const AssociationConfig& config,
     const Eigen::Vector3d& anchor = tracks[i].expected.center;
     const Feature ft = makeFeature(tracks[i].expected, anchor, config.feature_weights);
     for (std::size_t j = 0; j < detections.size(); ++j) {
+      const std::string& a = tracks[i].expected.cls;
+      const std::string& b = detections[j].cls;
+      if (!a.empty() && !b.empty() && a != b) continue;  // a person is no car
+      if (!(detections[j].num_points > 0.0)) {
+        cost(static_cast<Eigen::Index>(i), static_cast<Eigen::Index>(j)) =
+            boxCost(config, tracks[i], detections[j]);
+        continue;
+      }
       if (!insideGates(config, tracks[i], detections[j], dt)) continue;
       const Feature fd = makeFeature(detections[j], anchor, config.feature_weights);
       const double sim = cosineSimilarity(ft, fd);

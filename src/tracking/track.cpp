@@ -14,12 +14,17 @@ constexpr int kMaxSizeWindow = 64;
 }  // namespace
 
 Measurement measure(const Detection& detection) {
-  return Measurement{detection.box, static_cast<double>(detection.points.size()),
-                     stddev(detection.points), detection.person};
+  return Measurement{detection.box,
+                     static_cast<double>(detection.points.size()),
+                     stddev(detection.points),
+                     detection.person,
+                     detection.score,
+                     detection.cls};
 }
 
 bool trackable(const Measurement& m) {
-  return m.box.center.allFinite() && m.box.size.allFinite() && (m.box.size.array() >= 0.0).all();
+  return m.box.center.allFinite() && m.box.size.allFinite() && (m.box.size.array() >= 0.0).all() &&
+         std::isfinite(m.score);
 }
 
 Track::Track(int id, const Measurement& m, double stamp, const KalmanConfig& kalman,
@@ -30,7 +35,9 @@ Track::Track(int id, const Measurement& m, double stamp, const KalmanConfig& kal
       size_window_(std::clamp(size_window, 1, kMaxSizeWindow)),
       size_(m.box.size),
       num_points_(m.num_points),
-      spread_(m.spread) {
+      spread_(m.spread),
+      cls_(m.cls),
+      last_hit_(stamp) {
   history_.push_back(Sample{stamp, m.box.center, Eigen::Vector3d::Zero(), false});
   sizes_.push_back(m.box.size);
 }
@@ -76,6 +83,7 @@ void Track::update(const Measurement& m, double stamp) {
   spread_ = m.spread;
   ++hits_;
   missed_ = 0;
+  last_hit_ = stamp;
 }
 
 // Whole-object sizes jitter from frame to frame (occlusion, leg cut-off); the per-axis

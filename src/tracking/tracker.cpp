@@ -36,17 +36,58 @@ double Tracker::stepSeconds(double stamp) {
   return dt;
 }
 
+// One Hungarian assignment of the given detections to the given tracks (indices into
+// meas and tracks_); pairs are returned as (track index, detection index).
 std::vector<std::pair<int, int>> Tracker::match(const std::vector<Measurement>& meas,
-                                                double dt) const {
+                                                const std::vector<int>& detections,
+                                                const std::vector<int>& tracks, double dt,
+                                                double stamp) const {
   std::vector<TrackCandidate> candidates;
-  candidates.reserve(tracks_.size());
+  candidates.reserve(tracks.size());
+  for (const int i : tracks) {
+    const Track& t = tracks_[static_cast<std::size_t>(i)];
+    candidates.push_back(
+        TrackCandidate{t.expected(), t.velocity().norm(), t.missed(), stamp - t.lastHit()});
+  }
+  std::vector<FeatureInput> inputs;
+  inputs.reserve(detections.size());
+  for (const int j : detections) {
+    const Measurement& m = meas[static_cast<std::size_t>(j)];
+    inputs.push_back(FeatureInput{m.box.center, m.box.size, m.num_points, m.spread, m.cls});
+  }
+  std::vector<std::pair<int, int>> pairs;
+  for (const auto& [ti, dj] : associate(association_, candidates, inputs, dt))
+    pairs.emplace_back(tracks[static_cast<std::size_t>(ti)],
+                       detections[static_cast<std::size_t>(dj)]);
+  return pairs;
+}
+
+// Confident detections against every track first; then the unsure ones against the
+// tracks still unmatched that have been seen more than once.
+std::vector<std::pair<int, int>> Tracker::matchInStages(const std::vector<Measurement>& meas,
+                                                        double dt, double stamp) const {
+  std::vector<int> high, low, all_tracks;
+  for (std::size_t j = 0; j < meas.size(); ++j)
+    (meas[j].score >= config_.high_score ? high : low).push_back(static_cast<int>(j));
+  for (std::size_t i = 0; i < tracks_.size(); ++i) all_tracks.push_back(static_cast<int>(i));
+  std::vector<std::pair<int, int>> pairs = match(meas, high, all_tracks, dt, stamp);
+  if (low.empty()) return pairs;
+  std::vector<char> taken(tracks_.size(), 0);
+  for (const auto& p : pairs) taken[static_cast<std::size_t>(p.first)] = 1;
+  std::vector<int> rest;
+  for (std::size_t i = 0; i < tracks_.size(); ++i)
+    if (!taken[i] && tracks_[i].hits() >= 2) rest.push_back(static_cast<int>(i));
+  for (const auto& p : match(meas, low, rest, dt, stamp)) pairs.push_back(p);
+  std::sort(pairs.begin(), pairs.end());
+  return pairs;
+}
+
+bool Tracker::clearForBirth(const Measurement& m) const {
+  if (m.score < config_.high_score) return false;
+  if (!(config_.birth_clearance > 0.0)) return true;
   for (const Track& t : tracks_)
-    candidates.push_back(TrackCandidate{t.expected(), t.velocity().norm(), t.missed()});
-  std::vector<FeatureInput> detections;
-  detections.reserve(meas.size());
-  for (const Measurement& m : meas)
-    detections.push_back(FeatureInput{m.box.center, m.box.size, m.num_points, m.spread});
-  return associate(association_, candidates, detections, dt);
+    if ((t.position() - m.box.center).head<2>().norm() < config_.birth_clearance) return false;
+  return true;
 }
 
 // Entry needs speed and displaced points; once dynamic, speed alone (hold_on_speed). With no
@@ -81,7 +122,7 @@ ObstacleFrame Tracker::update(const DetectionFrame& frame, const Cloud* scene_cl
   std::vector<const Detection*> source;
   for (const Detection& d : frame.detections) {
     Measurement m = measure(d);
-    if (!trackable(m)) continue;
+    if (!trackable(m) || m.score < config_.low_score) continue;
     meas.push_back(m);
     source.push_back(&d);
   }
@@ -89,7 +130,7 @@ ObstacleFrame Tracker::update(const DetectionFrame& frame, const Cloud* scene_cl
   const bool have_scene = scene_cloud != nullptr;
   const PastScene past = have_scene ? scenes_.past(frame_) : PastScene{};
   std::vector<char> track_matched(tracks_.size(), 0), det_matched(meas.size(), 0);
-  for (const auto& [ti, dj] : match(meas, dt)) {
+  for (const auto& [ti, dj] : matchInStages(meas, dt, stamp)) {
     tracks_[ti].update(meas[dj], stamp);
     classify(tracks_[ti], *source[dj], meas[dj], past, have_scene);
     track_matched[ti] = det_matched[dj] = 1;
@@ -101,7 +142,7 @@ ObstacleFrame Tracker::update(const DetectionFrame& frame, const Cloud* scene_cl
   std::size_t alive = 0;
   for (std::size_t i = 0; i < tracks_.size(); ++i) {
     if (!track_matched[i]) tracks_[i].markMissed();
-    if (tracks_[i].missed() > config_.max_missed) continue;
+    if (stamp - tracks_[i].lastHit() > config_.max_coast_seconds) continue;
     if (alive != i) tracks_[alive] = std::move(tracks_[i]);
     matched.push_back(track_matched[i]);
     ++alive;
@@ -109,7 +150,9 @@ ObstacleFrame Tracker::update(const DetectionFrame& frame, const Cloud* scene_cl
   tracks_.erase(tracks_.begin() + static_cast<std::ptrdiff_t>(alive), tracks_.end());
 
   for (std::size_t j = 0; j < meas.size(); ++j) {
-    if (det_matched[j] || static_cast<int>(tracks_.size()) >= config_.max_tracks) continue;
+    if (det_matched[j] || static_cast<int>(tracks_.size()) >= config_.max_tracks ||
+        !clearForBirth(meas[j]))
+      continue;
     tracks_.emplace_back(next_id_++, meas[j], stamp, kalman_, config_.size_window);
     classify(tracks_.back(), *source[j], meas[j], past, have_scene);
     matched.push_back(1);
@@ -127,7 +170,7 @@ ObstacleFrame Tracker::output(double stamp, const std::vector<char>& matched) co
     const Track& t = tracks_[i];
     const bool coasting_shown = config_.output_coasting && t.hits() >= config_.coast_min_hits &&
                                 t.missed() <= config_.coast_output_frames;
-    if (!matched[i] && !coasting_shown) continue;
+    if ((!matched[i] && !coasting_shown) || t.hits() < config_.confirm_hits) continue;
     Obstacle o;
     o.id = t.id();
     o.box = t.box();

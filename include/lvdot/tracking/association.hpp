@@ -23,6 +23,17 @@ struct AssociationConfig {
   // mostly break ties; std like dim, as it describes the same shape more finely.
   FeatureWeights feature_weights = {3.0, 3.0, 0.1, 0.5, 0.5, 0.05, 0.002, 0.5, 0.5, 0.05};
   double min_similarity = 0.0;  // pairs below this are never matched
+  // Boxes without points (another detector's, det3d.jsonl) have none of the cluster
+  // features. Such a pair is gated by the planar centre distance d <= box_gate, a gate that
+  // grows with the time since the track was last matched (its prediction is less sure),
+  // capped at box_gate_max, and by 3D IoU >= box_min_iou (0: no IoU gate); it costs
+  // (d / gate)² + box_size_weight × the largest relative change of a box side. Measured on
+  // `lvdot sim`'s det3d.jsonl (see docs/benchmarks.md).
+  double box_gate = 1.0;             // m
+  double box_gate_per_second = 1.0;  // m per second unseen
+  double box_gate_max = 2.0;         // m
+  double box_min_iou = 0.0;
+  double box_size_weight = 0.5;
 };
 
 // What the association needs to know of a track.
@@ -30,16 +41,22 @@ struct TrackCandidate {
   FeatureInput expected;  // predicted centre, smoothed size, last len and std
   double speed = 0.0;     // m/s
   int missed = 0;
+  double unseen_seconds = 0.0;  // since the track's last match
 };
+
+constexpr double kForbidden = 1e9;
 
 // Centre gate of a track: grows with its speed·Δt and its missed frames, capped.
 double centerGate(const AssociationConfig& config, double speed, double dt, int missed);
+// Gate and cost of a box without points (see AssociationConfig::box_gate); kForbidden
+// outside the gates.
+double boxCost(const AssociationConfig& config, const TrackCandidate& track,
+               const FeatureInput& detection);
 // Whether a detection lies inside a track's gates.
 bool insideGates(const AssociationConfig& config, const TrackCandidate& track,
                  const FeatureInput& detection, double dt);
-// Cost matrix (tracks × detections) of 1 - cosine similarity; pairs outside the gates get
-// `kForbidden`.
-constexpr double kForbidden = 1e9;
+// Cost matrix (tracks × detections) of 1 - cosine similarity (boxCost for a detection
+// without points); pairs outside the gates, or of different classes, get `kForbidden`.
 Eigen::MatrixXd associationCost(const AssociationConfig& config,
                                 const std::vector<TrackCandidate>& tracks,
                                 const std::vector<FeatureInput>& detections, double dt);

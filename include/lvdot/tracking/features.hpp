@@ -12,6 +12,7 @@
 // (for equal shapes S: cos = 1 / sqrt(1 + |W·Δ|² / |S|²)), in every direction alike.
 #include <Eigen/Core>
 #include <array>
+#include <string>
 
 namespace lvdot {
 
@@ -24,6 +25,7 @@ struct FeatureInput {
   Eigen::Vector3d size = Eigen::Vector3d::Zero();    // whole-object box, m
   double num_points = 0.0;                           // len
   Eigen::Vector3d spread = Eigen::Vector3d::Zero();  // per-axis std of the points, m
+  std::string cls;                                   // another detector's class; "" matches any
 };
 
 // Weighted feature with the position expressed relative to `anchor`. Non-finite entries

@@ -2,6 +2,7 @@
 // One tracked obstacle: its filter, a short detection history for the V_t / A_t
 // observations, a smoothed size, its life counters and its dynamic vote.
 #include <Eigen/Core>
+#include <string>
 #include <vector>
 
 #include "lvdot/core/types.hpp"
@@ -17,6 +18,8 @@ struct Measurement {
   double num_points = 0.0;
   Eigen::Vector3d spread = Eigen::Vector3d::Zero();
   bool person = false;
+  double score = 1.0;
+  std::string cls;
 };
 Measurement measure(const Detection& detection);
 // Finite centre and finite, non-negative size: anything else cannot be tracked.
@@ -33,16 +36,19 @@ class Track {
   void markMissed() { ++missed_; }
 
   int id() const { return id_; }
-  int age() const { return age_; }        // frames since birth
-  int hits() const { return hits_; }      // frames with a detection
-  int missed() const { return missed_; }  // consecutive frames without one
+  int age() const { return age_; }              // frames since birth
+  int hits() const { return hits_; }            // frames with a detection
+  int missed() const { return missed_; }        // consecutive frames without one
+  double lastHit() const { return last_hit_; }  // stamp of the last detection
   Eigen::Vector3d position() const { return filter_.position(); }
   Eigen::Vector3d velocity() const { return filter_.velocity(); }
   Eigen::Vector3d acceleration() const { return filter_.acceleration(); }
   const Eigen::Vector3d& size() const { return size_; }  // smoothed
   Box3 box() const { return Box3{filter_.position(), size_}; }
   // The feature the track expects its next detection to have, anchored at its prediction.
-  FeatureInput expected() const { return FeatureInput{position(), size_, num_points_, spread_}; }
+  FeatureInput expected() const {
+    return FeatureInput{position(), size_, num_points_, spread_, cls_};
+  }
 
   DynamicState& dynamic() { return dynamic_; }
   const DynamicState& dynamic() const { return dynamic_; }
@@ -66,6 +72,8 @@ class Track {
   Eigen::Vector3d size_;
   double num_points_;
   Eigen::Vector3d spread_;
+  std::string cls_;
+  double last_hit_;
   int age_ = 0, hits_ = 1, missed_ = 0;
   DynamicState dynamic_;
 };

@@ -4,8 +4,9 @@
 //
 // Per update: predict every track to the frame's stamp; associate one-to-one (gated
 // weighted-cosine cost, Hungarian); fuse matched detections in the constant-acceleration
-// filter; coast unmatched tracks, drop them after max_missed frames; start tracks from
-// unmatched detections; vote static/dynamic; remember the scene cloud for later frames.
+// filter; coast unmatched tracks, drop them max_coast_seconds after their last match; start tracks
+// from unmatched detections; vote static/dynamic; remember the scene cloud for later frames. Scored
+// boxes (det3d) are matched in two stages by score (TrackerConfig::high_score).
 #include <vector>
 
 #include "lvdot/core/types.hpp"
@@ -17,22 +18,35 @@
 namespace lvdot {
 
 struct TrackerConfig {
-  int max_missed = 8;    // frames a track coasts on prediction before it dies (0.8 s at 10 Hz)
+  // Seconds a track coasts on prediction after its last match before it dies (8 frames at
+  // 10 Hz; the half frame keeps float stamps off the boundary).
+  double max_coast_seconds = 0.85;
   int size_window = 10;  // output size = per-axis median of the last this many sizes (<= 64)
   // Coasting tracks are reported (a planner must not forget a person hidden for a moment),
   // but only once they have been detected coast_min_hits times, so that one-frame clutter
-  // does not linger in the output for max_missed frames.
+  // does not linger in the output while it coasts.
   bool output_coasting = true;
   int coast_min_hits = 3;
   // ... and for at most this many frames in a row. A box extrapolated longer is mostly off
   // the person (measured on the simulated presets: beyond 2 frames the reported coasting
   // boxes are false positives at IoU 0.5 more often than not); the track itself lives on
-  // for max_missed frames, so a person seen again keeps their identity.
+  // for max_coast_seconds, so a person seen again keeps their identity.
   int coast_output_frames = 2;
   // Drop the acceleration while coasting: a noisy acceleration extrapolated for 0.8 s
   // drifts far (1 m/s² gives 0.32 m).
   bool coast_constant_velocity = true;
   int max_tracks = 512;  // hard bound on live tracks; surplus births are refused
+  // Detection scores (another detector's boxes; lvdot's own detections score 1). Below
+  // low_score a box is dropped. A box below high_score is matched in a second stage, after
+  // the others, to tracks already seen twice, and never starts a track: a person the
+  // detector is unsure of for a moment keeps their track, clutter gets none (ByteTrack).
+  double low_score = 0.1;
+  double high_score = 0.5;
+  int confirm_hits = 1;  // detections before a track is reported at all
+  // No track is born with its centre this close (planar, m) to a live track's prediction:
+  // a duplicate box, or a lost track's detection its own gate just missed, is not a new
+  // person.
+  double birth_clearance = 0.0;
 };
 
 class Tracker {
@@ -49,7 +63,13 @@ class Tracker {
 
  private:
   double stepSeconds(double stamp);
-  std::vector<std::pair<int, int>> match(const std::vector<Measurement>& meas, double dt) const;
+  std::vector<std::pair<int, int>> match(const std::vector<Measurement>& meas,
+                                         const std::vector<int>& detections,
+                                         const std::vector<int>& tracks, double dt,
+                                         double stamp) const;
+  std::vector<std::pair<int, int>> matchInStages(const std::vector<Measurement>& meas, double dt,
+                                                 double stamp) const;
+  bool clearForBirth(const Measurement& m) const;
   void classify(Track& track, const Detection& detection, const Measurement& m,
                 const PastScene& past, bool have_scene);
   ObstacleFrame output(double stamp, const std::vector<char>& matched) const;

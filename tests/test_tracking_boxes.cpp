@@ -1,0 +1,108 @@
+// The tracker on another detector's boxes (det3d.jsonl): no points, scores and classes.
+// Box-only association, the two score stages, confirmation and birth clearance.
+#include <gtest/gtest.h>
+
+#include "lvdot/tracking/association.hpp"
+#include "lvdot/tracking/tracker.hpp"
+
+namespace lvdot {
+namespace {
+
+Detection person(double x, double y, double score = 0.9, const std::string& cls = "person") {
+  Detection d;
+  d.box = d.visible = Box3{Eigen::Vector3d(x, y, 0.85), Eigen::Vector3d(0.5, 0.5, 1.7)};
+  d.score = score;
+  d.cls = cls;
+  d.person = cls == "person";
+  return d;
+}
+
+DetectionFrame frame(double stamp, std::vector<Detection> detections) {
+  DetectionFrame f;
+  f.stamp = stamp;
+  f.detections = std::move(detections);
+  return f;
+}
+
+std::vector<int> ids(const ObstacleFrame& out) {
+  std::vector<int> v;
+  for (const Obstacle& o : out.obstacles) v.push_back(o.id);
+  return v;
+}
+
+TEST(TrackingBoxes, BoxGateIsInMetresAndGrowsWhileUnseen) {
+  const AssociationConfig config;  // 1 m, +1 m/s unseen, at most 2 m
+  TrackCandidate track;
+  track.expected.center = Eigen::Vector3d(0, 0, 0.85);
+  track.expected.size = Eigen::Vector3d(0.5, 0.5, 1.7);
+  FeatureInput near = track.expected, far = track.expected;
+  near.center.x() = 0.9;
+  far.center.x() = 1.5;
+  EXPECT_LT(boxCost(config, track, near), 1.0);
+  EXPECT_EQ(boxCost(config, track, far), kForbidden);
+  track.unseen_seconds = 0.6;  // gate 1.6 m
+  EXPECT_LT(boxCost(config, track, far), 1.0);
+  track.unseen_seconds = 10.0;  // capped at 2 m
+  far.center.x() = 2.1;
+  EXPECT_EQ(boxCost(config, track, far), kForbidden);
+  near.size *= 2.0;  // a box twice the size costs more than the same box
+  EXPECT_GT(boxCost(config, track, near), boxCost(config, track, track.expected) + 0.2);
+}
+
+TEST(TrackingBoxes, LowScoreBoxesKeepATrackButStartNone) {
+  Tracker tracker;
+  int id = 0;
+  for (int i = 0; i < 3; ++i)
+    id = ids(tracker.update(frame(0.1 * i, {person(0.1 * i, 0)}), nullptr)).at(0);
+  // Unsure for two frames (0.3): the track goes on with the same id; the clutter box at
+  // (5, 5), as unsure, starts nothing.
+  for (int i = 3; i < 5; ++i) {
+    const ObstacleFrame out =
+        tracker.update(frame(0.1 * i, {person(0.1 * i, 0, 0.3), person(5, 5, 0.3)}), nullptr);
+    EXPECT_EQ(ids(out), std::vector<int>{id}) << "frame " << i;
+  }
+  EXPECT_EQ(tracker.tracks().size(), 1u);
+  // Below low_score (0.1) a box is not used at all: the track coasts.
+  tracker.update(frame(0.5, {person(0.5, 0, 0.05)}), nullptr);
+  EXPECT_EQ(tracker.tracks().at(0).missed(), 1);
+}
+
+TEST(TrackingBoxes, ClassesDoNotMatchEachOther) {
+  Tracker tracker;
+  const int id = ids(tracker.update(frame(0.0, {person(0, 0)}), nullptr)).at(0);
+  const ObstacleFrame out = tracker.update(frame(0.1, {person(0.05, 0, 0.9, "car")}), nullptr);
+  ASSERT_EQ(tracker.tracks().size(), 2u);  // the car box is a new track, the person coasts
+  EXPECT_EQ(tracker.tracks()[0].id(), id);
+  EXPECT_EQ(tracker.tracks()[0].missed(), 1);
+  EXPECT_NE(ids(out).back(), id);
+}
+
+TEST(TrackingBoxes, BirthClearanceStopsDuplicatesAndConfirmHitsHidesNewTracks) {
+  TrackerConfig config;
+  config.birth_clearance = 0.6;
+  config.confirm_hits = 3;
+  Tracker tracker(config);
+  for (int i = 0; i < 5; ++i) {
+    // A duplicate 0.3 m off the person, every frame: never a second track.
+    const ObstacleFrame out = tracker.update(
+        frame(0.1 * i, {person(0.1 * i, 0), person(0.1 * i + 0.3, 0, 0.7)}), nullptr);
+    EXPECT_EQ(out.obstacles.size(), i < 2 ? 0u : 1u) << "frame " << i;  // after 3 hits
+  }
+  EXPECT_EQ(tracker.tracks().size(), 1u);
+  // Without the clearance the duplicate starts a track of its own.
+  Tracker loose;
+  loose.update(frame(0.0, {person(0, 0)}), nullptr);
+  loose.update(frame(0.1, {person(0.1, 0), person(0.4, 0, 0.7)}), nullptr);
+  EXPECT_EQ(loose.tracks().size(), 2u);
+}
+
+TEST(TrackingBoxes, NonFiniteScoreIsNotTracked) {
+  Tracker tracker;
+  const ObstacleFrame out =
+      tracker.update(frame(0.0, {person(0, 0, std::numeric_limits<double>::quiet_NaN())}), nullptr);
+  EXPECT_TRUE(out.obstacles.empty());
+  EXPECT_TRUE(tracker.tracks().empty());
+}
+
+}  // namespace
+}  // namespace lvdot
