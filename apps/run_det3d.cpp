@@ -1,7 +1,9 @@
 #include "run_det3d.hpp"
 
+#include <cmath>
 #include <filesystem>
 #include <iostream>
+#include <map>
 #include <optional>
 
 #include "commands.hpp"
@@ -45,6 +47,43 @@ class BagPoses {
   bool done_ = false;
 };
 
+// What is wrong with a box the tracker cannot use, or "" when nothing is.
+std::string badBox(const Detection& d) {
+  if (!d.box.center.allFinite()) return "centre not finite";
+  if (!d.box.size.allFinite()) return "size not finite";
+  if ((d.box.size.array() < 0.0).any()) return "negative size";
+  if (!std::isfinite(d.score)) return "score not finite";
+  return "";
+}
+
+// Counts of what the input held that could not be tracked, by reason, each named once on
+// stderr with where it first happened.
+struct Det3dSkips {
+  long stamp_not_increasing = 0, boxes_invalid = 0;
+  std::map<std::string, long> invalid_by_reason;
+
+  // Drops the boxes a tracker cannot use; true when the frame itself must be skipped.
+  bool check(DetectionFrame& frame, double last_stamp, bool have_last, const std::string& file) {
+    if (!std::isfinite(frame.stamp) || (have_last && frame.stamp <= last_stamp)) {
+      if (stamp_not_increasing++ == 0)
+        std::cerr << "lvdot run: warning: " << file << ": frame at stamp " << frame.stamp
+                  << " is not after the previous one (" << last_stamp
+                  << "): skipped (frames must come in increasing stamp order)\n";
+      return true;
+    }
+    std::erase_if(frame.detections, [&](const Detection& d) {
+      const std::string why = badBox(d);
+      if (why.empty()) return false;
+      ++boxes_invalid;
+      if (invalid_by_reason[why]++ == 0)
+        std::cerr << "lvdot run: warning: " << file << ": box at stamp " << frame.stamp << ": "
+                  << why << ": skipped\n";
+      return true;
+    });
+    return false;
+  }
+};
+
 }  // namespace
 
 int runDet3d(const RunOptions& o) {
@@ -59,7 +98,13 @@ int runDet3d(const RunOptions& o) {
   Tracker tracker(config.tracker, config.association, config.kalman, config.dynamic);
   StageTimings timings;
   long no_pose = 0, moved = 0, out = 0;
+  Det3dSkips skips;
+  double last_stamp = 0.0;
+  bool have_last = false;
   for (DetectionFrame& frame : frames) {
+    if (skips.check(frame, last_stamp, have_last, o.det3d)) continue;
+    last_stamp = frame.stamp;
+    have_last = true;
     const std::optional<Pose> body =
         poses ? poses->at(frame.stamp, config.pipeline.max_pose_gap) : std::nullopt;
     if (frame.frame_id != config.pipeline.world_frame) {
@@ -68,7 +113,10 @@ int runDet3d(const RunOptions& o) {
                                     "', not the world frame '" + config.pipeline.world_frame +
                                     "': give --bag with the odometry to move them");
       if (!body) {
-        ++no_pose;
+        if (no_pose++ == 0)
+          std::cerr << "lvdot run: warning: " << o.det3d << ": no pose of frame '" << frame.frame_id
+                    << "' within " << config.pipeline.max_pose_gap << " s of stamp " << frame.stamp
+                    << " in the bag: frame skipped\n";
         continue;
       }
       for (Detection& d : frame.detections) d.box = d.visible = transformBox(d.box, *body);
@@ -86,14 +134,18 @@ int runDet3d(const RunOptions& o) {
     ++out;
   }
   writeJsonFile(o.out + "/timing.json", toJson(timings));
-  writeJsonFile(o.out + "/summary.json", {{"det3d", o.det3d},
-                                          {"lines", report.lines},
-                                          {"skipped", report.skipped},
-                                          {"frames_moved_to_world", moved},
-                                          {"frames_skipped_no_pose", no_pose},
-                                          {"frames_out", out}});
+  writeJsonFile(o.out + "/summary.json",
+                {{"det3d", o.det3d},
+                 {"lines", report.lines},
+                 {"skipped", report.skipped},
+                 {"frames_moved_to_world", moved},
+                 {"frames_skipped_no_pose", no_pose},
+                 {"frames_skipped_stamp_order", skips.stamp_not_increasing},
+                 {"boxes_skipped_invalid", skips.invalid_by_reason},
+                 {"frames_out", out}});
   std::cout << "lvdot run: " << o.det3d << ": " << frames.size() << " frames (" << report.skipped
-            << " bad lines skipped, " << no_pose << " without pose), " << out
+            << " bad lines skipped, " << no_pose << " without pose, " << skips.stamp_not_increasing
+            << " out of stamp order; " << skips.boxes_invalid << " invalid boxes skipped), " << out
             << " tracked frames written to " << o.out << "/tracks.jsonl\n";
   return 0;
 }

@@ -119,3 +119,36 @@ TEST(Cli, AblationComparesTheThreeModes) {
     EXPECT_EQ(j[mode]["metrics"]["thresholds"].size(), 3u);
   }
 }
+
+namespace lvdot::test {
+namespace {
+
+// Another detector's boxes with damage: a negative size, a repeated and an earlier stamp,
+// a line that is no JSON. Each is skipped, counted by reason and named on stderr; the
+// good frames are tracked.
+TEST(Cli, Det3dBadInputIsSkippedCountedAndNamed) {
+  const std::string dir = tempDir("det3d_bad");
+  const std::string box = R"({"center": [0, 0, 0.8], "size": [0.5, 0.5, 1.7], "score": 0.9})";
+  const std::string bad = R"({"center": [0, 0, 0.8], "size": [0.5, -0.5, 1.7], "score": 0.9})";
+  std::ofstream(dir + "/d.jsonl") << R"({"stamp": 1.0, "boxes": [)" << box << "]}\n"
+                                  << R"({"stamp": 1.1, "boxes": [)" << bad << ", " << box << "]}\n"
+                                  << R"({"stamp": 1.1, "boxes": [)" << box << "]}\n"
+                                  << R"({"stamp": 1.05, "boxes": []})"
+                                  << "\n"
+                                  << "{not json\n"
+                                  << R"({"stamp": 1.2, "boxes": [)" << box << "]}\n";
+  const Result r = run("run --det3d " + dir + "/d.jsonl --out " + dir + "/o");
+  ASSERT_EQ(r.code, 0) << r.output;
+  EXPECT_NE(r.output.find("negative size"), std::string::npos) << r.output;
+  EXPECT_NE(r.output.find("not after the previous one"), std::string::npos) << r.output;
+  EXPECT_NE(r.output.find("not valid JSON"), std::string::npos) << r.output;
+  std::ifstream in(dir + "/o/summary.json");
+  const nlohmann::json s = nlohmann::json::parse(in);
+  EXPECT_EQ(s["frames_skipped_stamp_order"], 2);
+  EXPECT_EQ(s["boxes_skipped_invalid"]["negative size"], 1);
+  EXPECT_EQ(s["skipped"], 1);
+  EXPECT_EQ(s["frames_out"], 3);
+}
+
+}  // namespace
+}  // namespace lvdot::test
