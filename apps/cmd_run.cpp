@@ -236,6 +236,10 @@ Command addRunCommand(CLI::App& app) {
   app.add_option("--mode", o->mode, "lidar, camera or fused")->capture_default_str();
   app.add_option("--det2d", o->det2d, "2D boxes of an outside detector (det2d.jsonl)");
   app.add_option("--det3d", o->det3d, "3D boxes of an outside detector: track them alone");
+  app.add_option("--tracker", o->tracker,
+                 "with --det3d: lvdot, or ab3dmot (3D IoU + constant velocity, for comparison)")
+      ->capture_default_str()
+      ->check(CLI::IsMember({"lvdot", "ab3dmot"}));
   app.add_option("--out", o->out, "output folder")->capture_default_str();
   app.add_flag("--static", o->fixed,
                "the sensors do not move: the body pose is pipeline.static_pose (identity) at "

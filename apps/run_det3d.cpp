@@ -11,6 +11,7 @@
 #include "lvdot/io/config_yaml.hpp"
 #include "lvdot/io/run_report.hpp"
 #include "lvdot/io/tracks_jsonl.hpp"
+#include "lvdot/tracking/baseline_tracker.hpp"
 #include "lvdot/tracking/tracker.hpp"
 #include "lvdot_ros/bag_reader.hpp"
 
@@ -96,6 +97,8 @@ int runDet3d(const RunOptions& o) {
   std::filesystem::create_directories(o.out);
   TracksWriter tracks(o.out + "/tracks.jsonl");
   Tracker tracker(config.tracker, config.association, config.kalman, config.dynamic);
+  BaselineTracker baseline;
+  const bool use_baseline = o.tracker == "ab3dmot";
   StageTimings timings;
   long no_pose = 0, moved = 0, out = 0;
   Det3dSkips skips;
@@ -126,7 +129,7 @@ int runDet3d(const RunOptions& o) {
     ObstacleFrame obstacles;
     {
       ScopedTimer t(timings, "tracking");
-      obstacles = tracker.update(frame, nullptr);
+      obstacles = use_baseline ? baseline.update(frame) : tracker.update(frame, nullptr);
     }
     obstacles.stamp = frame.stamp;
     obstacles.frame_id = config.pipeline.world_frame;

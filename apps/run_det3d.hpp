@@ -9,6 +9,8 @@ struct RunOptions {
   std::string mode = "fused";
   std::string out = "lvdot-run";
   bool fixed = false;  // --static: the sensors do not move
+  // --det3d only: "lvdot", or "ab3dmot" (the baseline of tracking/baseline_tracker.hpp)
+  std::string tracker = "lvdot";
 };
 
 // Tracks the boxes of det3d.jsonl (FORMATS.md §3). Boxes in the world frame are used as

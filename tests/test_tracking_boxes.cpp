@@ -3,6 +3,7 @@
 #include <gtest/gtest.h>
 
 #include "lvdot/tracking/association.hpp"
+#include "lvdot/tracking/baseline_tracker.hpp"
 #include "lvdot/tracking/tracker.hpp"
 
 namespace lvdot {
@@ -102,6 +103,48 @@ TEST(TrackingBoxes, NonFiniteScoreIsNotTracked) {
       tracker.update(frame(0.0, {person(0, 0, std::numeric_limits<double>::quiet_NaN())}), nullptr);
   EXPECT_TRUE(out.obstacles.empty());
   EXPECT_TRUE(tracker.tracks().empty());
+}
+
+}  // namespace
+}  // namespace lvdot
+
+namespace lvdot {
+namespace {
+
+TEST(TrackingBoxes, MeanScoreGateReportsOnlyConfidentTracks) {
+  TrackerConfig config;
+  config.min_mean_score = 0.6;
+  Tracker tracker(config);
+  // A confident person and a box that scores 0.55 each frame: only the person is shown.
+  for (int i = 0; i < 4; ++i) {
+    const ObstacleFrame out =
+        tracker.update(frame(0.1 * i, {person(0.1 * i, 0), person(4, 4, 0.55)}), nullptr);
+    ASSERT_EQ(out.obstacles.size(), 1u) << "frame " << i;
+    EXPECT_LT(out.obstacles[0].box.center.x(), 1.0);
+  }
+  EXPECT_EQ(tracker.tracks().size(), 2u);  // the unsure one is tracked, not reported
+}
+
+// AB3DMOT as a baseline: one id along a walk, reported from the third detection (after
+// the first frames), gone after max_age = 2 missed frames.
+TEST(BaselineTracker, Ab3dmotBirthAndDeath) {
+  BaselineTracker tracker;
+  std::vector<ObstacleFrame> out;
+  for (int i = 0; i < 8; ++i) out.push_back(tracker.update(frame(0.1 * i, {person(0.1 * i, 0)})));
+  for (int i = 0; i < 8; ++i) {
+    ASSERT_EQ(out[i].obstacles.size(), 1u) << "frame " << i;  // first min_hits frames shown
+    EXPECT_EQ(out[i].obstacles[0].id, 1);
+  }
+  EXPECT_NEAR(out.back().obstacles[0].velocity.x(), 1.0, 0.3);
+  // A newcomer later is not shown until its third hit.
+  const ObstacleFrame one = tracker.update(frame(0.8, {person(0.8, 0), person(5, 5)}));
+  EXPECT_EQ(one.obstacles.size(), 1u);
+  tracker.update(frame(0.9, {person(0.9, 0), person(5, 5)}));
+  EXPECT_EQ(tracker.update(frame(1.0, {person(1.0, 0), person(5, 5)})).obstacles.size(), 2u);
+  // Missed three frames: the walker's track dies, the box that comes back is a new id.
+  for (int i = 0; i < 3; ++i) tracker.update(frame(1.1 + 0.1 * i, {person(5, 5)}));
+  const ObstacleFrame back = tracker.update(frame(1.4, {person(1.4, 0), person(5, 5)}));
+  for (const Obstacle& o : back.obstacles) EXPECT_NE(o.id, 1);
 }
 
 }  // namespace

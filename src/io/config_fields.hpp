@@ -253,6 +253,8 @@ void visitTracker(TrackerConfig& c, V& v) {
   v.field("high_score", c.high_score,
           "boxes below this are matched second, to known tracks only, and start none", kUnit);
   v.field("confirm_hits", c.confirm_hits, "detections before a track is reported", Range{1, 1000});
+  v.field("min_mean_score", c.min_mean_score,
+          "a track is reported while its detections' mean score is at least this", kUnit);
   v.field("birth_clearance", c.birth_clearance,
           "m, no track is born this close to a live track's prediction", kNonNegative);
 }

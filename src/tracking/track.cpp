@@ -37,7 +37,8 @@ Track::Track(int id, const Measurement& m, double stamp, const KalmanConfig& kal
       num_points_(m.num_points),
       spread_(m.spread),
       cls_(m.cls),
-      last_hit_(stamp) {
+      last_hit_(stamp),
+      score_sum_(m.score) {
   history_.push_back(Sample{stamp, m.box.center, Eigen::Vector3d::Zero(), false});
   sizes_.push_back(m.box.size);
 }
@@ -84,6 +85,7 @@ void Track::update(const Measurement& m, double stamp) {
   ++hits_;
   missed_ = 0;
   last_hit_ = stamp;
+  score_sum_ += m.score;
 }
 
 // Whole-object sizes jitter from frame to frame (occlusion, leg cut-off); the per-axis

@@ -63,7 +63,8 @@ std::vector<std::pair<int, int>> Tracker::match(const std::vector<Measurement>& 
 }
 
 // Confident detections against every track first; then the unsure ones against the
-// tracks still unmatched that have been seen more than once.
+// tracks still unmatched that were seen more than once and last frame too: a coasting
+// track, its gate grown, would be dragged onto clutter.
 std::vector<std::pair<int, int>> Tracker::matchInStages(const std::vector<Measurement>& meas,
                                                         double dt, double stamp) const {
   std::vector<int> high, low, all_tracks;
@@ -76,7 +77,8 @@ std::vector<std::pair<int, int>> Tracker::matchInStages(const std::vector<Measur
   for (const auto& p : pairs) taken[static_cast<std::size_t>(p.first)] = 1;
   std::vector<int> rest;
   for (std::size_t i = 0; i < tracks_.size(); ++i)
-    if (!taken[i] && tracks_[i].hits() >= 2) rest.push_back(static_cast<int>(i));
+    if (!taken[i] && tracks_[i].hits() >= 2 && tracks_[i].missed() == 0)
+      rest.push_back(static_cast<int>(i));
   for (const auto& p : match(meas, low, rest, dt, stamp)) pairs.push_back(p);
   std::sort(pairs.begin(), pairs.end());
   return pairs;
@@ -170,7 +172,9 @@ ObstacleFrame Tracker::output(double stamp, const std::vector<char>& matched) co
     const Track& t = tracks_[i];
     const bool coasting_shown = config_.output_coasting && t.hits() >= config_.coast_min_hits &&
                                 t.missed() <= config_.coast_output_frames;
-    if ((!matched[i] && !coasting_shown) || t.hits() < config_.confirm_hits) continue;
+    if ((!matched[i] && !coasting_shown) || t.hits() < config_.confirm_hits ||
+        t.meanScore() < config_.min_mean_score)
+      continue;
     Obstacle o;
     o.id = t.id();
     o.box = t.box();

@@ -36,10 +36,11 @@ class Track {
   void markMissed() { ++missed_; }
 
   int id() const { return id_; }
-  int age() const { return age_; }              // frames since birth
-  int hits() const { return hits_; }            // frames with a detection
-  int missed() const { return missed_; }        // consecutive frames without one
-  double lastHit() const { return last_hit_; }  // stamp of the last detection
+  int age() const { return age_; }                         // frames since birth
+  int hits() const { return hits_; }                       // frames with a detection
+  int missed() const { return missed_; }                   // consecutive frames without one
+  double lastHit() const { return last_hit_; }             // stamp of the last detection
+  double meanScore() const { return score_sum_ / hits_; }  // of its detections so far
   Eigen::Vector3d position() const { return filter_.position(); }
   Eigen::Vector3d velocity() const { return filter_.velocity(); }
   Eigen::Vector3d acceleration() const { return filter_.acceleration(); }
@@ -74,6 +75,7 @@ class Track {
   Eigen::Vector3d spread_;
   std::string cls_;
   double last_hit_;
+  double score_sum_;
   int age_ = 0, hits_ = 1, missed_ = 0;
   DynamicState dynamic_;
 };

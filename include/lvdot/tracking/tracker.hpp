@@ -43,6 +43,10 @@ struct TrackerConfig {
   double low_score = 0.1;
   double high_score = 0.5;
   int confirm_hits = 1;  // detections before a track is reported at all
+  // A track is reported only while the mean score of its detections so far is at least
+  // this: the online form of keeping the tracks whose mean score is high (it looks at no
+  // future detection). 0: off.
+  double min_mean_score = 0.0;
   // No track is born with its centre this close (planar, m) to a live track's prediction:
   // a duplicate box, or a lost track's detection its own gate just missed, is not a new
   // person.
