@@ -1,4 +1,4 @@
-// `lvdot eval`: score tracks.jsonl against truth.json (FORMATS.md §6).
+// `lvdot eval`: score tracks.jsonl against truth.json (docs/formats.md §6).
 #include <iostream>
 #include <memory>
 
@@ -42,8 +42,8 @@ int runEval(const EvalArgs& a) {
 
 Command addEvalCommand(CLI::App& app) {
   auto a = std::make_shared<EvalArgs>();
-  app.add_option("--truth", a->truth, "truth.json (FORMATS.md §5)")->required();
-  app.add_option("--tracks", a->tracks, "tracks.jsonl (FORMATS.md §4)")->required();
+  app.add_option("--truth", a->truth, "truth.json (docs/formats.md §5)")->required();
+  app.add_option("--tracks", a->tracks, "tracks.jsonl (docs/formats.md §4)")->required();
   app.add_flag("--json", a->json, "print the metrics as JSON");
   app.add_flag("--all-obstacles", a->all_obstacles,
                "score every obstacle, not only dynamic ones (another detector's boxes)");

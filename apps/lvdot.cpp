@@ -22,7 +22,8 @@ int main(int argc, char** argv) {
       lvdot::cli::addRunCommand);
   add("sim", "write a simulated scenario as a ROS1 bag with its truth and 2D boxes",
       lvdot::cli::addSimCommand);
-  add("eval", "score tracks.jsonl against truth.json (FORMATS.md §6)", lvdot::cli::addEvalCommand);
+  add("eval", "score tracks.jsonl against truth.json (docs/formats.md §6)",
+      lvdot::cli::addEvalCommand);
   add("config", "print the effective configuration", lvdot::cli::addConfigCommand);
   try {
     app.parse(argc, argv);

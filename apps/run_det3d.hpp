@@ -13,7 +13,7 @@ struct RunOptions {
   std::string tracker = "lvdot";
 };
 
-// Tracks the boxes of det3d.jsonl (FORMATS.md §3). Boxes in the world frame are used as
+// Tracks the boxes of det3d.jsonl (docs/formats.md §3). Boxes in the world frame are used as
 // they are; boxes in another frame (the robot's) are moved into the world with the body
 // pose at their stamp, read from --bag (odometry only): without a bag that is an error.
 int runDet3d(const RunOptions& options);

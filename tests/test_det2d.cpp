@@ -1,4 +1,4 @@
-// det2d.jsonl (FORMATS.md §2): round trip, every kind of bad line, clipping, missing files.
+// det2d.jsonl (docs/formats.md §2): round trip, every kind of bad line, clipping, missing files.
 #include <gtest/gtest.h>
 #include <unistd.h>
 

@@ -1,4 +1,4 @@
-// Metrics of FORMATS.md §6 on hand-computed cases.
+// Metrics of docs/formats.md §6 on hand-computed cases.
 #include <gtest/gtest.h>
 
 #include <cmath>

@@ -1,4 +1,4 @@
-// Identity switches, MOTA and the report tables of FORMATS.md §6 on hand-computed cases.
+// Identity switches, MOTA and the report tables of docs/formats.md §6 on hand-computed cases.
 #include <gtest/gtest.h>
 
 #include <cmath>

@@ -18,7 +18,7 @@
 
 namespace lvdot {
 
-// Topic names of FORMATS.md §1 (the cameras' are in their CameraConfig).
+// Topic names of docs/formats.md §1 (the cameras' are in their CameraConfig).
 struct TopicsConfig {
   std::string lidar = "/livox/lidar";
   std::string odom = "/odom";

@@ -1,5 +1,5 @@
 #pragma once
-// lvdot::ObstacleFrame ↔ lvdot_msgs/ObstacleArray (FORMATS.md §4 as a message).
+// lvdot::ObstacleFrame ↔ lvdot_msgs/ObstacleArray (docs/formats.md §4 as a message).
 #include "lvdot/core/types.hpp"
 #include "node_msgs.hpp"
 

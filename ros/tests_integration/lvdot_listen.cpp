@@ -1,4 +1,4 @@
-// lvdot_listen: writes each /lvdot/obstacles message as a tracks.jsonl line (FORMATS.md §4),
+// lvdot_listen: writes each /lvdot/obstacles message as a tracks.jsonl line (docs/formats.md §4),
 // for the integration test. Usage: lvdot_listen OUT.jsonl [IDLE_S [WAIT_S]]: exits once
 // IDLE_S (default 3) passed without a message after the first one, or WAIT_S (default 60)
 // without any, or on SIGINT/SIGTERM; every line is flushed as it is written.

@@ -136,7 +136,7 @@ Det2dReadResult readDet2d(const std::string& path, const std::vector<std::array<
 }
 
 std::string toDet2dLine(const Detections2D& frame) {
-  // Ordered: "stamp" first, as FORMATS.md shows it, so the files read well by eye.
+  // Ordered: "stamp" first, as docs/formats.md shows it, so the files read well by eye.
   using ordered = nlohmann::ordered_json;
   ordered boxes = ordered::array();
   for (const Detection2D& d : frame.boxes)

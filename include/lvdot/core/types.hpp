@@ -70,7 +70,7 @@ struct DetectionFrame {
   std::string frame_id = "map";  // the boxes' frame (the world frame once detected)
 };
 
-// A tracked obstacle as reported to users (FORMATS.md §4).
+// A tracked obstacle as reported to users (docs/formats.md §4).
 struct Obstacle {
   int id = 0;
   Box3 box;
@@ -87,7 +87,7 @@ struct ObstacleFrame {
   std::vector<Obstacle> obstacles;
 };
 
-// Ground truth (FORMATS.md §5): whole-object boxes of the dynamic obstacles.
+// Ground truth (docs/formats.md §5): whole-object boxes of the dynamic obstacles.
 struct TruthObject {
   int id = 0;
   std::string cls = "person";

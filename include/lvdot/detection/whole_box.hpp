@@ -1,5 +1,5 @@
 #pragma once
-// Whole-object boxes from the visible points of a cluster (DESIGN.md "Whole boxes").
+// Whole-object boxes from the visible points of a cluster (docs/design.md "Whole boxes").
 // A sensor sees the near half of an object, and the LiDAR's lower field of view cuts its
 // legs; the truth box is floor to top, full width and full depth. This stage estimates it.
 #include <Eigen/Core>

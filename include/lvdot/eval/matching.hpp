@@ -1,5 +1,5 @@
 #pragma once
-// The per-frame steps of the metrics (FORMATS.md §6): which output line belongs to a truth
+// The per-frame steps of the metrics (docs/formats.md §6): which output line belongs to a truth
 // frame, and the one-to-one IoU matching of its obstacles to the truth objects.
 #include <utility>
 #include <vector>

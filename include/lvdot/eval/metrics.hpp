@@ -1,5 +1,5 @@
 #pragma once
-// Detection and tracking metrics of FORMATS.md §6 (the LV-DOT paper's Table I, Fig. 6),
+// Detection and tracking metrics of docs/formats.md §6 (the LV-DOT paper's Table I, Fig. 6),
 // with CLEAR-MOT's fragmentations and MT / PT / ML (track_quality.hpp) and HOTA (hota.hpp)
 // beside MOTA so that association shows on its own.
 //

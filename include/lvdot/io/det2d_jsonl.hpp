@@ -1,5 +1,5 @@
 #pragma once
-// det2d.jsonl (FORMATS.md §2): an outside color detector's 2D boxes, one line per color
+// det2d.jsonl (docs/formats.md §2): an outside color detector's 2D boxes, one line per color
 // frame, `{"stamp": s, "boxes": [[x1, y1, x2, y2, score, "person"], ...]}` in image pixels.
 #include <array>
 #include <cstddef>
@@ -19,7 +19,7 @@ struct Det2dReadResult {
 
 // Reads det2d.jsonl for color images of the given sizes, one [width, height] per camera
 // (each > 0, at least one camera, else std::invalid_argument). A line may name its camera
-// by index with "camera" (lvdot's extension of FORMATS.md §2; without it, camera 0).
+// by index with "camera" (lvdot's extension of docs/formats.md §2; without it, camera 0).
 // Throws std::runtime_error naming the path if it cannot be opened. A bad line is skipped
 // whole and counted: not a JSON object; "stamp" missing or not a finite number, or not
 // greater than the previous good frame's of its camera; "camera" not a whole number of a
@@ -36,7 +36,7 @@ Det2dReadResult readDet2d(const std::string& path, int image_width, int image_he
 // One det2d.jsonl line (no trailing newline). Numbers are written in their shortest
 // round-trip form, so readDet2d gives back the same stamps and boxes bit for bit.
 // A non-finite value is written as null (and readDet2d rejects that line). "camera" is
-// written only for cameras other than 0, so one-camera files are exactly FORMATS.md's.
+// written only for cameras other than 0, so one-camera files are exactly docs/formats.md's.
 std::string toDet2dLine(const Detections2D& frame);
 
 }  // namespace lvdot

@@ -1,5 +1,5 @@
 #pragma once
-// JSON Lines files (FORMATS.md §3, §4): tracks.jsonl written and read, det3d.jsonl read.
+// JSON Lines files (docs/formats.md §3, §4): tracks.jsonl written and read, det3d.jsonl read.
 // Readers skip a malformed line and count it, so one bad line does not lose a whole run.
 #include <Eigen/Core>
 #include <fstream>

@@ -1,5 +1,5 @@
 #pragma once
-// Ground truth file truth.json (FORMATS.md §5): free-form "meta" and one frame per scan.
+// Ground truth file truth.json (docs/formats.md §5): free-form "meta" and one frame per scan.
 #include <nlohmann/json.hpp>
 #include <string>
 #include <vector>

@@ -1,5 +1,5 @@
 #pragma once
-// A simulated learned 3D detector (det3d.jsonl, FORMATS.md §3): what a LiDAR network gives
+// A simulated learned 3D detector (det3d.jsonl, docs/formats.md §3): what a LiDAR network gives
 // a tracker, drawn from the truth. Centres scatter more with range, sizes jitter, people
 // are missed in bursts (occlusion, a bad viewpoint lasts several frames), clutter comes
 // and goes with low scores, and a person is now and then reported twice. Tracking is tuned

@@ -1,6 +1,6 @@
 #pragma once
 // Multi-object tracker and dynamic identification (paper §III-D): 3D detections and the
-// frame's scene cloud in, tracked obstacles labelled static or dynamic out (FORMATS.md §4).
+// frame's scene cloud in, tracked obstacles labelled static or dynamic out (docs/formats.md §4).
 //
 // Per update: predict every track to the frame's stamp; associate one-to-one (gated
 // weighted-cosine cost, Hungarian); fuse matched detections in the constant-acceleration

@@ -1,5 +1,5 @@
 #pragma once
-// Writes lvdot sensor messages into a ROS1 bag on the topics of FORMATS.md §1, and a whole
+// Writes lvdot sensor messages into a ROS1 bag on the topics of docs/formats.md §1, and a whole
 // simulation run that way (`lvdot sim`).
 #include <functional>
 #include <memory>

@@ -1,4 +1,4 @@
-# One tracked obstacle (FORMATS.md §4): world-frame axis-aligned box of the whole object.
+# One tracked obstacle (docs/formats.md §4): world-frame axis-aligned box of the whole object.
 int32 id                      # track id, stable while the track lives
 geometry_msgs/Point center    # box centre (m)
 geometry_msgs/Vector3 size    # box extent along x, y, z (m)
