@@ -14,7 +14,9 @@ namespace {
 // The setting must take where it can: a depth frame (1.2 MB) then comes from the heap
 // (and stays mapped once freed), not from a fresh mmap whose pages fault in again.
 TEST(Memory, FramesComeFromTheHeapAfterKeepFreedMemory) {
-#if defined(__GLIBC__)
+#if defined(__SANITIZE_ADDRESS__)
+  GTEST_SKIP() << "AddressSanitizer replaces glibc's malloc: mallopt has no effect";
+#elif defined(__GLIBC__)
   ASSERT_TRUE(lvdot::keepFreedMemory());
   const std::size_t before = mallinfo2().hblks;
   std::vector<float> frame(640 * 480);
