@@ -185,7 +185,7 @@ int runBag(const RunOptions& o) {
       {"mode", toString(mode)},
       {"topics", topicsJson(reader)},
       {"odometry_topic", reader.odometryTopic()},
-      {"pose_source", config.pipeline.pose_source},
+      {"pose_source", ros1::toString(reader.poseSource())},  // as resolved from "auto"
       {"frames",
        {{"world", reader.frames().world},
         {"body", reader.frames().body},

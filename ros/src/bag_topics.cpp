@@ -7,6 +7,20 @@
 
 namespace lvdot::ros1 {
 
+std::string toString(PoseSource source) {
+  switch (source) {
+    case PoseSource::kAuto:
+      return "auto";
+    case PoseSource::kOdometry:
+      return "odometry";
+    case PoseSource::kTf:
+      return "tf";
+    case PoseSource::kStatic:
+      return "static";
+  }
+  return "auto";
+}
+
 PoseSource parsePoseSource(const std::string& name) {
   if (name == "auto") return PoseSource::kAuto;
   if (name == "odometry") return PoseSource::kOdometry;

@@ -57,6 +57,7 @@ TEST(RunAccounting, EveryMessageOfATopicOrderedBagIsAccounted) {
   ASSERT_EQ(r.code, 0) << r.output;
   const nlohmann::json summary = readJson(dir.file("o/summary.json"));
   expectAccounted(summary);
+  EXPECT_EQ(summary["pose_source"], "odometry");  // what "auto" resolved to
   for (const nlohmann::json& t : summary["topics"]) {
     EXPECT_EQ(t["skipped_late"], 0) << t.dump();
     if (t["topic"] == "/camera/depth/image_rect_raw") {

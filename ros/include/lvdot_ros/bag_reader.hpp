@@ -27,6 +27,7 @@ enum class Use { kIgnore, kIfPresent, kRequire };
 enum class PoseSource { kAuto, kOdometry, kTf, kStatic };
 // "auto", "odometry", "tf", "static"; throws std::invalid_argument for anything else.
 PoseSource parsePoseSource(const std::string& name);
+std::string toString(PoseSource source);  // the name parsePoseSource takes
 
 struct BagReaderOptions {
   TopicsConfig topics;
