@@ -62,14 +62,17 @@ std::string badBox(const Detection& d) {
 struct Det3dSkips {
   long stamp_not_increasing = 0, boxes_invalid = 0;
   std::map<std::string, long> invalid_by_reason;
+  std::optional<double> last_stamp;  // of the last frame kept
 
   // Drops the boxes a tracker cannot use; true when the frame itself must be skipped.
-  bool check(DetectionFrame& frame, double last_stamp, bool have_last, const std::string& file) {
-    if (!std::isfinite(frame.stamp) || (have_last && frame.stamp <= last_stamp)) {
-      if (stamp_not_increasing++ == 0)
+  bool check(DetectionFrame& frame, const std::string& file) {
+    if (!std::isfinite(frame.stamp) || (last_stamp && frame.stamp <= *last_stamp)) {
+      if (stamp_not_increasing++ == 0) {
         std::cerr << "lvdot run: warning: " << file << ": frame at stamp " << frame.stamp
-                  << " is not after the previous one (" << last_stamp
-                  << "): skipped (frames must come in increasing stamp order)\n";
+                  << " is not after the previous one (";
+        if (last_stamp) std::cerr << *last_stamp;
+        std::cerr << "): skipped (frames must come in increasing stamp order)\n";
+      }
       return true;
     }
     std::erase_if(frame.detections, [&](const Detection& d) {
@@ -81,6 +84,7 @@ struct Det3dSkips {
                   << why << ": skipped\n";
       return true;
     });
+    last_stamp = frame.stamp;
     return false;
   }
 };
@@ -102,12 +106,8 @@ int runDet3d(const RunOptions& o) {
   StageTimings timings;
   long no_pose = 0, moved = 0, out = 0;
   Det3dSkips skips;
-  double last_stamp = 0.0;
-  bool have_last = false;
   for (DetectionFrame& frame : frames) {
-    if (skips.check(frame, last_stamp, have_last, o.det3d)) continue;
-    last_stamp = frame.stamp;
-    have_last = true;
+    if (skips.check(frame, o.det3d)) continue;
     const std::optional<Pose> body =
         poses ? poses->at(frame.stamp, config.pipeline.max_pose_gap) : std::nullopt;
     if (frame.frame_id != config.pipeline.world_frame) {

@@ -49,20 +49,20 @@ bool BoxDetector::missed(int id) {
 }
 
 void BoxDetector::placeClutter(const Eigen::Vector3d& sensor) {
-  for (int i = 0; i < options_.clutter_sites; ++i)
-    sites_.push_back(around(sensor, options_.clutter_radius, rng_));
+  // Sized once from a generator of their own: the same pole looks the same each time.
+  for (int i = 0; i < options_.clutter_sites; ++i) {
+    Rng shape(0x5173 + static_cast<std::uint64_t>(i));
+    sites_.push_back({around(sensor, options_.clutter_radius, rng_), personSize(shape)});
+  }
 }
 
 void BoxDetector::addClutter(const Eigen::Vector3d& sensor, DetectionFrame& out) {
-  // Sites are fixed in the world and sized once: the same pole looks the same each time.
-  for (std::size_t i = 0; i < sites_.size(); ++i) {
+  for (const ClutterSite& site : sites_) {
     if (!rng_.bernoulli(options_.clutter_rate)) continue;
-    Rng shape(0x5173 + i);
-    Eigen::Vector3d c = sites_[i];
+    Eigen::Vector3d c = site.center;
     c.x() += rng_.normal(0.0, options_.center_sigma);
     c.y() += rng_.normal(0.0, options_.center_sigma);
-    out.detections.push_back(
-        box(c, personSize(shape), options_.clutter_score + rng_.uniform(-0.1, 0.1)));
+    out.detections.push_back(box(c, site.size, options_.clutter_score + rng_.uniform(-0.1, 0.1)));
   }
   for (int k = poisson(options_.random_fp_per_frame, rng_); k > 0; --k)
     out.detections.push_back(box(around(sensor, options_.clutter_radius, rng_), personSize(rng_),

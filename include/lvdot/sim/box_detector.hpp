@@ -64,7 +64,10 @@ class BoxDetector {
   BoxDetectorOptions options_;
   Rng rng_;
   std::map<int, bool> bad_;  // per truth id: in the bad (missing) state
-  std::vector<Eigen::Vector3d> sites_;
+  struct ClutterSite {
+    Eigen::Vector3d center, size;
+  };
+  std::vector<ClutterSite> sites_;
 };
 
 // The truth's observable people as detections, noise removed: the reference input of the
