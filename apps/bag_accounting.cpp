@@ -109,6 +109,22 @@ void warnSkipped(const ros1::BagReader& reader, const PipelineCounters& c, std::
   pipeline(c.color_images_undetected, "color image", "(no YOLO model: color detection is off)");
 }
 
+void warnSync(const SyncCounters& c, std::ostream& err) {
+  const std::pair<const char*, const StreamCounters*> kinds[] = {{"odometry", &c.odometry},
+                                                                 {"LiDAR", &c.lidar},
+                                                                 {"depth", &c.depth},
+                                                                 {"color", &c.color},
+                                                                 {"2D boxes", &c.boxes}};
+  for (const auto& [name, s] : kinds) {
+    if (s->late > 0)
+      err << "lvdot run: warning: skipped " << plural(s->late, std::string(name) + " message")
+          << " that came after frames past their stamp had gone out\n";
+    if (s->far_stamp > 0)
+      err << "lvdot run: warning: skipped " << plural(s->far_stamp, std::string(name) + " message")
+          << " stamped further than pipeline.max_stamp_jump from the other streams\n";
+  }
+}
+
 std::optional<std::string> missingStream(const ros1::BagReader& reader, Mode mode,
                                          const PipelineCounters& c, const StreamSpans& spans) {
   const bool lidar = mode != Mode::kCamera, camera = mode != Mode::kLidar;

@@ -35,6 +35,9 @@ nlohmann::json topicsJson(const ros1::BagReader& reader);
 // pipeline's own skips (no pose, out of order, no color detector).
 void warnSkipped(const ros1::BagReader& reader, const PipelineCounters& counters,
                  std::ostream& err);
+// One warning per kind of stream for messages the Synchronizer dropped for their stamps
+// (late, far from the clock); camera frames no tick used are normal and not warned of.
+void warnSync(const SyncCounters& counters, std::ostream& err);
 
 // The error when a stream the mode needs gave nothing usable: every message of it skipped
 // (naming the topic and the first reason), or no message with a body pose (odometry on

@@ -120,7 +120,7 @@ int runDemo(const DemoOptions& o) {
               << c.frames_out << " frames out (" << c.frames_extrapolated
               << " camera-rate frames carried forward)\n";
   std::cout << "\n"
-            << "Per-stage timing (this machine, single thread)\n"
+            << "Per-stage timing (this machine; depth and color on threads of their own)\n"
             << formatTimingTable(run.timings) << "\n"
             << "Accuracy against whole-object truth (" << truth.size() << " frames)\n"
             << formatTable(metrics) << "\n"

@@ -153,6 +153,8 @@ int runBag(const RunOptions& o) {
       spans.add(*msg);
       try {
         take(pipeline.process(*msg));
+        for (const std::string& note : pipeline.takeNotes())
+          std::cerr << "lvdot run: note: " << note << "\n";
       } catch (const std::invalid_argument& e) {  // e.g. an image that does not fit its camera
         throw ros1::BagError(o.bag + ": " + topicOf(*msg, config) + ": " + e.what());
       } catch (const DepthFormatError& e) {
@@ -172,6 +174,7 @@ int runBag(const RunOptions& o) {
   take(pipeline.flush());
   progress.finish();
   warnSkipped(reader, pipeline.counters(), std::cerr);
+  warnSync(pipeline.sync(), std::cerr);
   if (run.error.empty())
     if (auto missing = missingStream(reader, mode, pipeline.counters(), spans))
       run.error = o.bag + ": " + *missing;
@@ -191,6 +194,7 @@ int runBag(const RunOptions& o) {
         {"body", reader.frames().body},
         {"lidar", reader.frames().lidar}}},
       {"pipeline", toJson(pipeline.counters())},
+      {"sync", toJson(pipeline.sync())},
       {"deskew",
        {{"enabled", config.lidar.deskew},
         {"scans", pipeline.deskew().scans},
@@ -217,7 +221,7 @@ int runBag(const RunOptions& o) {
             << "input: " << c.scans << " LiDAR scans (" << c.scans_processed << " processed), "
             << c.depth_frames << " depth frames (" << c.depth_processed << " processed), "
             << c.boxes_processed << " frames of 2D boxes, " << c.odometry << " odometry\n"
-            << "Per-stage timing (this machine, single thread)\n"
+            << "Per-stage timing (this machine; depth and color on threads of their own)\n"
             << formatTimingTable(pipeline.timings()) << "wrote " << run.frames << " frames to "
             << o.out << "/{tracks.jsonl, timing.json, summary.json}\n";
   if (!run.error.empty()) {

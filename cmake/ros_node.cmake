@@ -13,6 +13,7 @@ find_path(LVDOT_GENCPP_TEMPLATES msg.h.template PATHS /usr/share/gencpp NO_DEFAU
 find_path(LVDOT_STD_MSGS_DIR Header.msg PATHS /usr/share/std_msgs/msg NO_DEFAULT_PATH)
 find_path(LVDOT_GEOMETRY_MSGS_DIR Point.msg PATHS /usr/share/geometry_msgs/msg NO_DEFAULT_PATH)
 find_path(LVDOT_VIZ_MSGS visualization_msgs/MarkerArray.h)
+find_path(LVDOT_DIAG_MSGS diagnostic_msgs/DiagnosticArray.h)
 foreach(found LVDOT_ROSCPP_FOUND LVDOT_SYSTEM_PYTHON LVDOT_GENCPP LVDOT_GENCPP_TEMPLATES
         LVDOT_STD_MSGS_DIR LVDOT_GEOMETRY_MSGS_DIR LVDOT_VIZ_MSGS)
   if(NOT ${found})
@@ -50,7 +51,8 @@ endforeach()
 lvdot_generate_message(${LVDOT_MSGS_SRC}/srv/GetDynamicObstacles.srv srv.h.template)
 add_custom_target(lvdot_msgs_generate DEPENDS ${LVDOT_MSGS_HEADERS})
 add_library(lvdot_msgs INTERFACE)
-target_include_directories(lvdot_msgs SYSTEM INTERFACE ${LVDOT_MSGS_GEN} ${LVDOT_VIZ_MSGS})
+target_include_directories(lvdot_msgs SYSTEM INTERFACE ${LVDOT_MSGS_GEN} ${LVDOT_VIZ_MSGS}
+                           ${LVDOT_DIAG_MSGS})
 add_dependencies(lvdot_msgs lvdot_msgs_generate)
 
 # The node's parts (everything in ros/node/ but the main program), shared with the tests

@@ -61,8 +61,14 @@ TEST(CliBag, SimulatedBagTrackedFromTheBagScoresAsTheDemo) {
   EXPECT_EQ(from_bag.output, from_demo.output);  // the same metrics, to the last digit
   const nlohmann::json summary = readJson(out + "/summary.json");
   EXPECT_EQ(summary["pipeline"]["scans_processed"], 40);
-  EXPECT_EQ(summary["pipeline"]["depth_processed"], 60);
-  EXPECT_EQ(summary["pipeline"]["boxes_processed"], 60);
+  // Each scan took the nearest of the 15 Hz depth frames and 2D boxes; the rest were read,
+  // gave the camera-rate output frames, and are counted as unused by any scan.
+  EXPECT_EQ(summary["pipeline"]["depth_processed"], 40);
+  EXPECT_EQ(summary["pipeline"]["boxes_processed"], 40);
+  EXPECT_EQ(summary["sync"]["depth"]["received"], 60);
+  EXPECT_EQ(summary["sync"]["depth"]["unused"], 20);
+  EXPECT_EQ(summary["sync"]["boxes"]["unused"], 20);
+  EXPECT_EQ(summary["sync"]["carries"], 60);
   EXPECT_TRUE(summary["error"].is_null());
   EXPECT_TRUE(std::filesystem::exists(out + "/timing.json"));
 }

@@ -69,8 +69,9 @@ TEST(PipelineFusion, TwoDBoxesOlderThanTheirLifetimeAreIgnored) {
   EXPECT_EQ(fresh.ticks_with_boxes, 1);
   EXPECT_EQ(fresh.persons, 1);
   const PipelineCounters stale = runWithBoxes(0.5 - 1.5 * lifetime, *rect);
-  EXPECT_EQ(stale.boxes_processed, 1);   // seen, with a pose ...
-  EXPECT_EQ(stale.ticks_with_boxes, 0);  // ... but too old for the scan
+  EXPECT_EQ(stale.boxes_frames, 1);     // seen ...
+  EXPECT_EQ(stale.boxes_processed, 0);  // ... but too old for the scan
+  EXPECT_EQ(stale.ticks_with_boxes, 0);
   EXPECT_EQ(stale.persons, 0);
   const PipelineCounters future = runWithBoxes(0.5 + 1.5 * lifetime, *rect);
   EXPECT_EQ(future.ticks_with_boxes, 0);
@@ -79,7 +80,8 @@ TEST(PipelineFusion, TwoDBoxesOlderThanTheirLifetimeAreIgnored) {
 TEST(PipelineFusion, OutputRunsAtTheCameraRateInStampOrder) {
   const FusedRun run = simulate(Mode::kFused, "office", 1, 4.0);
   EXPECT_EQ(run.counters.scans_processed, 40);
-  EXPECT_EQ(run.counters.depth_processed, 60);
+  EXPECT_EQ(run.counters.depth_frames, 60);
+  EXPECT_EQ(run.counters.depth_processed, 40);  // the depth frame nearest each scan
   EXPECT_GT(run.counters.ticks_with_visual, 35);
   EXPECT_GT(run.counters.ticks_with_boxes, 35);
   // One frame per scan and one per depth frame (the first depth frame precedes any track).
@@ -127,6 +129,7 @@ TEST(PipelineFusion, ColorImagesGoThroughTheDetectorAndMustFitTheCamera) {
   Pipeline with(Config{}, Mode::kFused, std::make_unique<OneBox>());
   for (int i = 0; i <= 10; ++i) with.process(OdometryMsg{0.01 * i, Pose::Identity()});
   with.process(ColorImage{0.05, cv::Mat(480, 640, CV_8UC3, cv::Scalar::all(0))});
+  with.process(LidarScan{0.06, personCloud(), {}});  // the tick that takes the image
   with.flush();
   EXPECT_EQ(with.counters().color_images, 1);
   EXPECT_EQ(with.counters().boxes_processed, 1);

@@ -75,10 +75,17 @@ struct PipelineConfig {
   std::string body_frame = "base_link";                       // the tf frame of the body ("tf")
   std::string tf_world_frame;  // "" = the root of the tf tree above body_frame
   double max_pose_gap = 0.1;   // s, a sensor message with no body pose this close is skipped
-  // Multi-rate fusion is by stamp: a fusion tick (a LiDAR scan; a depth frame in camera
-  // mode) waits until the input has reached its stamp plus this, so that camera data of a
-  // close stamp that arrives later is still used. It is the latency fusion adds.
-  double sync_window = 0.05;     // s
+  // Multi-rate fusion is by stamp (the Synchronizer): a frame goes out once every stream
+  // it needs has passed its stamp. A stream that lags waits the frame at most max_wait of
+  // input time (odometry max_pose_wait: its pose is needed, while a frame without a camera
+  // message is still a frame); a stream quiet for silent_after is not waited for at all
+  // until it speaks again (a dead camera costs no latency).
+  double max_wait = 0.1;       // s
+  double max_pose_wait = 0.3;  // s, LiDAR-inertial odometry lags its scan by ~0.05-0.2 s
+  double silent_after = 1.0;   // s
+  // A stamp this far from the input's clock is wrong (or, when every stream's jumps
+  // together, a new clock: a restarted or looped recording).
+  double max_stamp_jump = 10.0;  // s
   double max_visual_gap = 0.05;  // s, a depth frame this close to a LiDAR scan is fused with it
   // 2D boxes this far from the tick's stamp are stale and ignored (the reference keeps the
   // last YOLO result forever). About 1.5 frames of a 15 Hz detector.

@@ -1,8 +1,9 @@
 // lvdot_node: LV-DOT on live ROS1 topics. Private parameters: ~config (YAML file read over
 // the defaults; "" for the defaults), ~mode (fused | lidar | camera), ~det2d (det2d.jsonl
-// of an outside 2D detector, replayed in stamp order), ~reorder_window (s), ~static (true:
-// the sensors do not move, as pipeline.pose_source: static).
-// On SIGINT/SIGTERM it processes what it still holds, publishes it and logs its timings.
+// of an outside 2D detector, replayed in stamp order), ~start_wait (s of stamps to collect
+// camera_info and /tf_static before starting), ~static (true: the sensors do not move, as
+// pipeline.pose_source: static). On SIGINT/SIGTERM it processes what it still holds, publishes it
+// and logs its timings.
 #include <ros/callback_queue.h>
 #include <ros/ros.h>
 
@@ -28,7 +29,7 @@ lvdot::ros1::NodeOptions readOptions(ros::NodeHandle& pnh) {
   pnh.param<std::string>("config", config, "");
   pnh.param<std::string>("mode", mode, mode);
   pnh.param<std::string>("det2d", o.det2d, "");
-  pnh.param("reorder_window", o.reorder_window, o.reorder_window);
+  pnh.param("start_wait", o.start_wait, o.start_wait);
   o.config = config.empty() ? lvdot::Config{} : lvdot::loadConfig(config);
   bool fixed = false;
   pnh.param("static", fixed, false);

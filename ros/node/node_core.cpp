@@ -1,6 +1,8 @@
 #include "node_core.hpp"
 
+#include <algorithm>
 #include <chrono>
+#include <cmath>
 
 #include "lvdot/color/yolo_detector.hpp"
 #include "lvdot/io/det2d_jsonl.hpp"
@@ -8,9 +10,7 @@
 namespace lvdot::ros1 {
 
 NodeCore::NodeCore(NodeOptions options)
-    : options_(std::move(options)),
-      cameras_(options_.config.rig.cameras.size()),
-      buffer_(options_.reorder_window) {}
+    : options_(std::move(options)), cameras_(options_.config.rig.cameras.size()) {}
 
 NodeCore::CameraFacts* NodeCore::facts(int camera) {
   if (camera < 0 || static_cast<std::size_t>(camera) >= cameras_.size()) return nullptr;
@@ -49,15 +49,38 @@ void NodeCore::addStatic(const std::string& parent, const std::string& child, co
 std::vector<ObstacleFrame> NodeCore::push(SensorMessage message) {
   std::vector<ObstacleFrame> out;
   if (std::holds_alternative<ColorImage>(message)) color_seen_ = true;
-  clock_ = std::max(clock_, stampOf(message));
-  if (!buffer_.push(std::move(message), clock_)) ++late_;
-  while (auto m = buffer_.pop(clock_)) feed(*m, out);
+  if (pipeline_) {
+    feed(message, out);
+    return out;
+  }
+  const double stamp = stampOf(message);
+  if (std::isfinite(stamp)) {
+    first_stamp_ = std::min(first_stamp_, stamp);
+    newest_stamp_ = std::max(newest_stamp_, stamp);
+  }
+  held_.push_back(std::move(message));
+  if (rigComplete() || newest_stamp_ - first_stamp_ >= options_.start_wait) {
+    start();
+    for (const SensorMessage& m : held_) feed(m, out);
+    held_.clear();
+  }
   return out;
+}
+
+// Every camera the mode uses has its camera_info, and a static transform came.
+bool NodeCore::rigComplete() const {
+  if (tf_.empty()) return false;
+  if (options_.mode == Mode::kLidar) return true;
+  const bool color = color_seen_ || !options_.det2d.empty();
+  return std::all_of(cameras_.begin(), cameras_.end(),
+                     [&](const CameraFacts& c) { return c.depth && (!color || c.color); });
 }
 
 std::vector<ObstacleFrame> NodeCore::flush() {
   std::vector<ObstacleFrame> out;
-  while (auto m = buffer_.pop(clock_, true)) feed(*m, out);
+  if (!pipeline_ && !held_.empty()) start();
+  for (const SensorMessage& m : held_) feed(m, out);
+  held_.clear();
   if (!pipeline_) return out;  // no input at all
   while (next_2d_ < det2d_.size()) process(det2d_[next_2d_++], out);
   const auto t0 = std::chrono::steady_clock::now();
@@ -65,6 +88,20 @@ std::vector<ObstacleFrame> NodeCore::flush() {
   pipeline_ms_ +=
       std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - t0).count();
   return out;
+}
+
+long NodeCore::late() const {
+  if (!pipeline_) return 0;
+  long n = 0;
+  const SyncCounters& s = pipeline_->sync();
+  for (const StreamCounters* c : {&s.odometry, &s.lidar, &s.depth, &s.color, &s.boxes})
+    n += c->late + c->out_of_order + c->far_stamp;
+  return n;
+}
+
+std::vector<std::string> NodeCore::takeSyncNotes() {
+  if (!pipeline_) return {};
+  return pipeline_->takeNotes();
 }
 
 void NodeCore::feed(const SensorMessage& message, std::vector<ObstacleFrame>& out) {

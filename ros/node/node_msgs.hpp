@@ -1,7 +1,9 @@
 #pragma once
 // The node's message types, usable from C++20: lvdot_msgs (generated into the build tree by
-// cmake/ros_node.cmake) and visualization_msgs, instantiated with lvdot::ros1::Allocator as
-// in lvdot_ros/msgs.hpp. Never use the generated typedefs (lvdot_msgs::ObstacleArray …).
+// cmake/ros_node.cmake), visualization_msgs and diagnostic_msgs, instantiated with
+// lvdot::ros1::Allocator as in lvdot_ros/msgs.hpp. Never use the generated typedefs
+// (lvdot_msgs::ObstacleArray …).
+#include <diagnostic_msgs/DiagnosticArray.h>
 #include <lvdot_msgs/GetDynamicObstacles.h>
 #include <lvdot_msgs/Obstacle.h>
 #include <lvdot_msgs/ObstacleArray.h>
@@ -16,6 +18,9 @@ using GetDynamicObstaclesRequest = lvdot_msgs::GetDynamicObstaclesRequest_<A>;
 using GetDynamicObstaclesResponse = lvdot_msgs::GetDynamicObstaclesResponse_<A>;
 using Marker = visualization_msgs::Marker_<A>;
 using MarkerArray = visualization_msgs::MarkerArray_<A>;
+using DiagnosticArray = diagnostic_msgs::DiagnosticArray_<A>;
+using DiagnosticStatus = diagnostic_msgs::DiagnosticStatus_<A>;
+using KeyValue = diagnostic_msgs::KeyValue_<A>;
 }  // namespace lvdot::ros1::msg
 
 // gencpp gives the service traits to the std::allocator request and response only; roscpp

@@ -17,6 +17,8 @@ namespace {
 // Deep enough that a 2-core machine busy with a LiDAR scan does not drop camera frames
 // (rosbag play publishes at the bag's rate whatever the node does).
 constexpr std::uint32_t kImageQueue = 50, kCloudQueue = 20, kOdomQueue = 1000, kInfoQueue = 50;
+// A planner wants the obstacles within a tenth of a second of their measurement.
+constexpr double kLatencyTarget = 0.1;  // s, stamp to publication (the diagnostics' OK)
 
 }  // namespace
 
@@ -47,6 +49,7 @@ LvdotNode::LvdotNode(ros::NodeHandle& nh, NodeOptions options)
   obstacles_pub_ = nh.advertise<msg::ObstacleArray>("/lvdot/obstacles", 100);
   markers_pub_ = nh.advertise<msg::MarkerArray>("/lvdot/markers", 10);
   debug_pub_ = nh.advertise<msg::MarkerArray>("/lvdot/debug_markers", 10);
+  diagnostics_pub_ = nh.advertise<msg::DiagnosticArray>("/diagnostics", 10);
   query_srv_ = nh.advertiseService("/lvdot/get_dynamic_obstacles", &LvdotNode::onQuery, this);
   ROS_INFO("lvdot_node: mode %s, lidar %s, %zu camera(s), odom %s%s%s", toString(mode).c_str(),
            t.lidar.c_str(), cameras.size(), moving ? t.odom.c_str() : "none (static)",
@@ -72,6 +75,7 @@ void LvdotNode::handle(const char* topic, Convert&& convert) {
     ++invalid_;
     ROS_WARN_THROTTLE(5.0, "lvdot_node: skipped a message on %s: %s", topic, e.what());
   }
+  for (const std::string& note : core_.takeSyncNotes()) ROS_WARN("lvdot_node: %s", note.c_str());
   const double ms =
       std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - t0).count();
   const double added = ms - (core_.pipelineMs() - pipeline_before);
@@ -174,6 +178,16 @@ void LvdotNode::publish(const std::vector<ObstacleFrame>& frames) {
     if (markers_pub_.getNumSubscribers() > 0) markers_pub_.publish(markers_.update(f));
     latest_ = f;
     ++frames_out_;
+    age_.add(ros::Time::now().toSec() - f.stamp);
+    if (f.stamp - last_diagnostics_ >= 1.0) {
+      last_diagnostics_ = f.stamp;
+      diagnostics_pub_.publish(
+          age_.diagnostics(f.stamp, kLatencyTarget, frames_out_, core_.late()));
+      const TimingSummary r = age_.recent();
+      ROS_INFO_THROTTLE(
+          10.0, "lvdot_node: stamp to publication, last %zu frames: median %.1f ms, p95 %.1f ms",
+          r.count, r.median_ms, r.p95_ms);
+    }
   }
   const Pipeline* p = core_.pipeline();
   if (p && p->last().stamp != last_debug_stamp_ && debug_pub_.getNumSubscribers() > 0) {
@@ -193,8 +207,14 @@ void LvdotNode::finish() {
 void LvdotNode::logSummary() const {
   const TimingSummary added = latency_.summary("added");
   const TimingSummary whole = latency_.summary("callback");
-  ROS_INFO("lvdot_node: %ld messages (%ld skipped as invalid, %ld as late), %ld frames out",
-           messages_, invalid_, core_.late(), frames_out_);
+  ROS_INFO(
+      "lvdot_node: %ld messages (%ld skipped as invalid, %ld for their stamps), %ld frames out",
+      messages_, invalid_, core_.late(), frames_out_);
+  const TimingSummary age = age_.whole();
+  ROS_INFO(
+      "lvdot_node: stamp to publication (ROS clock minus stamp), %zu frames: median %.3f ms, "
+      "p95 %.3f ms",
+      age.count, age.median_ms, age.p95_ms);
   ROS_INFO(
       "lvdot_node: added latency per message (callback minus pipeline): median %.3f ms, "
       "mean %.3f ms, p95 %.3f ms; whole callback median %.3f ms, p95 %.3f ms",

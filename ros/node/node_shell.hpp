@@ -5,6 +5,7 @@
 
 #include <string>
 
+#include "latency.hpp"
 #include "lvdot/core/timing.hpp"
 #include "markers.hpp"
 #include "node_core.hpp"
@@ -15,8 +16,8 @@ namespace lvdot::ros1 {
 class LvdotNode {
  public:
   // Subscribes to the configuration's topics (those the mode uses), advertises
-  // /lvdot/obstacles, /lvdot/markers, /lvdot/debug_markers and the service
-  // /lvdot/get_dynamic_obstacles.
+  // /lvdot/obstacles, /lvdot/markers, /lvdot/debug_markers, /diagnostics (the latency,
+  // once a second of stamps) and the service /lvdot/get_dynamic_obstacles.
   LvdotNode(ros::NodeHandle& nh, NodeOptions options);
 
   // End of input: processes what is still held and publishes it.
@@ -53,7 +54,7 @@ class LvdotNode {
   NodeCore core_;
   ObstacleMarkers markers_;
   std::vector<ros::Subscriber> subs_;
-  ros::Publisher obstacles_pub_, markers_pub_, debug_pub_;
+  ros::Publisher obstacles_pub_, markers_pub_, debug_pub_, diagnostics_pub_;
   ros::ServiceServer query_srv_;
   ObstacleFrame latest_;
   double last_debug_stamp_ = -1.0;
@@ -61,6 +62,8 @@ class LvdotNode {
   bool notes_logged_ = false, odom_seen_ = false;
   std::string world_frame_;  // of the first odometry or pose message
   StageTimings latency_;     // "callback" (whole) and "added" (callback minus pipeline), ms
+  LatencyMonitor age_;       // stamp to publication
+  double last_diagnostics_ = -1e300;
 };
 
 }  // namespace lvdot::ros1

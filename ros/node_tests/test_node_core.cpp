@@ -11,23 +11,29 @@ OdometryMsg odom(double stamp) {
   return m;
 }
 
-TEST(NodeCore, PutsMessagesWithinTheWindowIntoStampOrder) {
+TEST(NodeCore, HoldsTheFirstMessagesUntilStartWaitWithoutStaticTransforms) {
   NodeOptions o;
   o.mode = Mode::kLidar;
-  o.reorder_window = 0.5;
+  o.start_wait = 0.5;
   NodeCore core(o);
   const double t0 = 1700000000.0;
   for (double dt : {0.0, 0.2, 0.1, 0.3}) core.push(odom(t0 + dt));
-  EXPECT_FALSE(core.started());  // nothing held for 0.5 s of stamps yet
-  // Releases t0 only: t0+0.1 came when the stamps had reached t0+0.2, so it waits till t0+0.7.
+  EXPECT_FALSE(core.started());  // no /tf_static yet, and 0.3 s of stamps
   core.push(odom(t0 + 0.6));
   ASSERT_TRUE(core.started());
-  EXPECT_EQ(core.pipeline()->counters().odometry, 1);
-  core.push(odom(t0 - 0.1));  // older than the released stamp: late, dropped
-  EXPECT_EQ(core.late(), 1);
-  core.flush();
+  // All five went in, in arrival order: t0 + 0.1 after t0 + 0.2 is out of its stream's order.
   EXPECT_EQ(core.pipeline()->counters().odometry, 5);
-  EXPECT_EQ(core.pipeline()->counters().odometry_rejected, 0);  // all in order
+  EXPECT_EQ(core.pipeline()->counters().odometry_rejected, 1);
+  EXPECT_EQ(core.late(), 1);
+}
+
+TEST(NodeCore, StartsAtOnceWhenTheRigIsKnown) {
+  NodeOptions o;
+  o.mode = Mode::kLidar;
+  NodeCore core(o);
+  core.addStatic("base_link", "lidar", Pose::Identity());
+  core.push(odom(1700000000.0));
+  EXPECT_TRUE(core.started());
 }
 
 TEST(NodeCore, RigFromCameraInfoAndStaticTransforms) {

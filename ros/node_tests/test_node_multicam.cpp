@@ -110,7 +110,10 @@ TEST(NodeCoreMultiCamera, CameraOutOfRangeIsIgnored) {
   expectSameCamera(rig.cameras[1].color, configured.cameras[1].color, "rear color");
   for (std::size_t i = 0; i < 2; ++i)  // no frame name reached a camera
     EXPECT_EQ(rig.cameras[i].body_to_depth.matrix(), configured.cameras[i].body_to_depth.matrix());
-  EXPECT_EQ(core.pipeline()->counters().depth_processed, 1);
+  // The rear frame reached the pipeline; with no front (primary) frame to tick on, no tick
+  // took it.
+  EXPECT_EQ(core.pipeline()->counters().depth_frames, 1);
+  EXPECT_EQ(core.pipeline()->sync().depth.unused, 1);
 }
 
 }  // namespace lvdot::ros1

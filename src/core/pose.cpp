@@ -64,4 +64,16 @@ std::optional<Pose> PoseBuffer::at(double stamp, double max_gap) const {
   return interpolate(lo.pose, hi.pose, alpha);
 }
 
+PoseBuffer PoseBuffer::between(double from, double to) const {
+  PoseBuffer out(horizon_);
+  out.fixed_ = fixed_;
+  const auto cmp = [](const StampedPose& p, double t) { return p.stamp < t; };
+  auto lo = std::lower_bound(poses_.begin(), poses_.end(), from, cmp);
+  auto hi = std::lower_bound(poses_.begin(), poses_.end(), to, cmp);
+  if (lo != poses_.begin()) --lo;
+  if (hi != poses_.end()) ++hi;
+  out.poses_.assign(lo, hi);
+  return out;
+}
+
 }  // namespace lvdot

@@ -57,8 +57,14 @@ void visitPipeline(PipelineConfig& c, V& v) {
   v.field("tf_world_frame", c.tf_world_frame, "tf world frame; \"\" = root above body_frame");
   v.field("max_pose_gap", c.max_pose_gap, "s, skip sensor messages with no pose this close",
           kPositive);
-  v.field("sync_window", c.sync_window, "s, a fusion tick waits this long for camera data",
+  v.field("max_wait", c.max_wait, "s, a frame waits at most this long for a lagging camera",
           kNonNegative);
+  v.field("max_pose_wait", c.max_pose_wait, "s, a frame waits at most this long for its pose",
+          kNonNegative);
+  v.field("silent_after", c.silent_after, "s, a stream this quiet is no longer waited for",
+          kPositive);
+  v.field("max_stamp_jump", c.max_stamp_jump, "s, stamps further from the clock are wrong",
+          kPositive);
   v.field("max_visual_gap", c.max_visual_gap, "s, a depth frame this close joins a LiDAR tick",
           kNonNegative);
   v.field("boxes_lifetime", c.boxes_lifetime, "s, older 2D boxes are stale and ignored",

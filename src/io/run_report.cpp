@@ -64,6 +64,18 @@ nlohmann::json toJson(const PipelineCounters& c) {
           {"frames_extrapolated", c.frames_extrapolated}};
 }
 
+nlohmann::json toJson(const SyncCounters& c) {
+  const auto stream = [](const StreamCounters& s) -> nlohmann::json {
+    return {{"received", s.received},     {"out_of_order", s.out_of_order},
+            {"no_pose", s.no_pose},       {"late", s.late},
+            {"far_stamp", s.far_stamp},   {"unused", s.unused},
+            {"waited_out", s.waited_out}, {"silences", s.silences}};
+  };
+  return {{"odometry", stream(c.odometry)}, {"lidar", stream(c.lidar)}, {"depth", stream(c.depth)},
+          {"color", stream(c.color)},       {"boxes", stream(c.boxes)}, {"ticks", c.ticks},
+          {"carries", c.carries},           {"epochs", c.epochs}};
+}
+
 void writeJsonFile(const std::string& path, const nlohmann::json& value) {
   std::ofstream out(path);
   if (!out) throw std::runtime_error(path + ": cannot open for writing");

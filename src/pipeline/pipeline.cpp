@@ -1,73 +1,24 @@
 #include "lvdot/pipeline/pipeline.hpp"
 
-#include <algorithm>
-#include <cmath>
+#include <chrono>
+#include <future>
 #include <stdexcept>
 
+#include "lvdot/depth/depth_image.hpp"
 #include "lvdot/tracking/extrapolate.hpp"
 
 namespace lvdot {
-
-namespace {
-// Sensor messages waiting for odometry are bounded: with no pose for this many, the oldest
-// is decided with what is known (and skipped if its pose is unknown).
-constexpr std::size_t kMaxWaiting = 64;
-
-// Camera `camera`'s frame nearest `stamp`, if one is within `max_gap`.
-template <class Frame>
-const Frame* nearestOf(const std::deque<Frame>& frames, int camera, double stamp, double max_gap) {
-  const Frame* best = nullptr;
-  for (const Frame& f : frames) {
-    const double gap = std::abs(f.stamp - stamp);
-    if (f.camera == camera && gap <= max_gap && (!best || gap < std::abs(best->stamp - stamp)))
-      best = &f;
-  }
-  return best;
-}
-
-// The newest stamp a message needs the body pose at: a scan to be deskewed needs it up to
-// its last point's time.
-double poseNeededAt(const SensorMessage& message, bool deskew) {
-  double stamp = stampOf(message);
-  const auto* scan = std::get_if<LidarScan>(&message);
-  if (!deskew || !scan) return stamp;
-  for (const double t : scan->times)
-    if (std::isfinite(t)) stamp = std::max(stamp, t);
-  return stamp;
-}
-}  // namespace
-
-Mode parseMode(const std::string& name) {
-  if (name == "lidar") return Mode::kLidar;
-  if (name == "camera") return Mode::kCamera;
-  if (name == "fused") return Mode::kFused;
-  throw std::invalid_argument("unknown mode '" + name + "' (expected lidar, camera or fused)");
-}
-
-std::string toString(Mode mode) {
-  switch (mode) {
-    case Mode::kLidar:
-      return "lidar";
-    case Mode::kCamera:
-      return "camera";
-    case Mode::kFused:
-      return "fused";
-  }
-  return "?";
-}
 
 Pipeline::Pipeline(const Config& config, Mode mode, std::unique_ptr<Detector2D> color)
     : config_(config),
       mode_(mode),
       rig_(config.rig.toRig()),
+      sync_(config.pipeline, mode, static_cast<int>(rig_.cameras.size()), config.lidar.deskew,
+            color != nullptr),
       lidar_(config.lidar, config.whole_box),
       depth_(config.depth, config.udepth, config.ensemble, config.whole_box),
       color_(std::move(color)),
-      tracker_(config.tracker, config.association, config.kalman, config.dynamic),
-      poses_(config.pipeline.pose_source == "static"
-                 ? PoseBuffer::fixedAt(Pose(config.pipeline.static_pose))
-                 : PoseBuffer(5.0)),
-      camera_stamps_(rig_.cameras.size()) {
+      tracker_(config.tracker, config.association, config.kalman, config.dynamic) {
   if (mode_ != Mode::kLidar && rig_.cameras.empty())
     throw std::invalid_argument(toString(mode_) + " mode needs a camera, but rig.cameras is empty");
 }
@@ -79,7 +30,10 @@ void Pipeline::checkCamera(const SensorMessage& message) const {
                                   ", but the rig has " + std::to_string(rig_.cameras.size()) +
                                   " camera(s)");
   };
-  if (const auto* depth = std::get_if<DepthFrame>(&message)) check(depth->camera, "depth frame");
+  if (const auto* depth = std::get_if<DepthFrame>(&message)) {  // fails now, not at its tick
+    check(depth->camera, "depth frame");
+    checkIntrinsics(*depth, rig_.cameras[static_cast<std::size_t>(depth->camera)].depth);
+  }
   if (const auto* boxes = std::get_if<Detections2D>(&message)) check(boxes->camera, "2D boxes");
   if (const auto* image = std::get_if<ColorImage>(&message)) {
     check(image->camera, "color image");
@@ -93,160 +47,142 @@ void Pipeline::checkCamera(const SensorMessage& message) const {
   }
 }
 
-std::vector<ObstacleFrame> Pipeline::process(const SensorMessage& message) {
-  const double stamp = stampOf(message);
-  if (std::isfinite(stamp) && stamp > newest_stamp_) newest_stamp_ = stamp;
-  std::vector<ObstacleFrame> out;
-  if (const auto* odom = std::get_if<OdometryMsg>(&message)) {
+// Counts the message; true when the mode uses it.
+bool Pipeline::wanted(const SensorMessage& message) {
+  if (std::holds_alternative<OdometryMsg>(message)) {
     ++counters_.odometry;
-    if (!poses_.add(odom->stamp, odom->pose)) ++counters_.odometry_rejected;
-    drain(false, out);
-    return out;
+    return true;
   }
-  bool wanted = false;
   if (std::holds_alternative<LidarScan>(message)) {
     ++counters_.scans;
-    wanted = mode_ != Mode::kCamera;
-  } else if (std::holds_alternative<DepthFrame>(message)) {
+    return mode_ != Mode::kCamera;
+  }
+  if (std::holds_alternative<DepthFrame>(message)) {
     ++counters_.depth_frames;
-    wanted = mode_ != Mode::kLidar;
-  } else if (std::holds_alternative<ColorImage>(message)) {
+    return mode_ != Mode::kLidar;
+  }
+  if (std::holds_alternative<ColorImage>(message)) {
     ++counters_.color_images;
     if (mode_ != Mode::kLidar && !color_) ++counters_.color_images_undetected;
-    wanted = mode_ != Mode::kLidar && color_;
-  } else {
-    ++counters_.boxes_frames;
-    wanted = mode_ != Mode::kLidar;
+    return mode_ != Mode::kLidar && color_;
   }
-  if (wanted) {
-    checkCamera(message);
-    waiting_.push_back(message);
-  }
-  drain(false, out);
+  ++counters_.boxes_frames;
+  return mode_ != Mode::kLidar;
+}
+
+std::vector<ObstacleFrame> Pipeline::process(const SensorMessage& message) {
+  std::vector<ObstacleFrame> out;
+  if (!wanted(message)) return out;
+  checkCamera(message);
+  for (SyncFrame& frame : sync_.push(message))
+    if (auto obstacles = step(std::move(frame))) out.push_back(std::move(*obstacles));
   return out;
 }
 
 std::vector<ObstacleFrame> Pipeline::flush() {
   std::vector<ObstacleFrame> out;
-  drain(true, out);
+  for (SyncFrame& frame : sync_.flush())
+    if (auto obstacles = step(std::move(frame))) out.push_back(std::move(*obstacles));
   return out;
 }
 
-bool Pipeline::tickReady(const Tick& tick, bool all) const {
-  // LiDAR alone has nothing to wait for; with cameras, wait until the input's stamps have
-  // passed the tick's by the sync window (camera frames of a close stamp are then in).
-  return all || mode_ == Mode::kLidar || newest_stamp_ >= tick.stamp + config_.pipeline.sync_window;
+PipelineCounters Pipeline::counters() const {
+  PipelineCounters c = counters_;
+  const SyncCounters& s = sync_.counters();
+  c.odometry_rejected = s.odometry.out_of_order;
+  c.scans_no_pose = s.lidar.no_pose;
+  c.scans_out_of_order = s.lidar.out_of_order;
+  c.depth_no_pose = s.depth.no_pose;
+  c.depth_out_of_order = s.depth.out_of_order;
+  c.boxes_no_pose = s.boxes.no_pose + s.color.no_pose;
+  c.boxes_out_of_order = s.boxes.out_of_order + s.color.out_of_order;
+  return c;
 }
 
-void Pipeline::drain(bool all, std::vector<ObstacleFrame>& out) {
-  while (!waiting_.empty()) {
-    const double stamp = poseNeededAt(waiting_.front(), config_.lidar.deskew);
-    const bool pose_known = !poses_.empty() && poses_.newest() >= stamp;
-    if (!pose_known && !all && waiting_.size() <= kMaxWaiting) break;
-    const SensorMessage msg = std::move(waiting_.front());
-    waiting_.pop_front();
-    runDetector(msg);
-  }
-  while (!ticks_.empty() && tickReady(ticks_.front(), all)) {
-    Tick tick = std::move(ticks_.front());
-    ticks_.pop_front();
-    emitCameraTicks(tick.stamp, out);
-    out.push_back(fuseAndTrack(std::move(tick)));
-  }
-  // Depth stamps with no LiDAR tick before them left: their output is due now.
-  emitCameraTicks(ticks_.empty() ? (all ? 1e300 : newest_stamp_) : ticks_.front().stamp, out);
-}
-
-void Pipeline::emitCameraTicks(double before, std::vector<ObstacleFrame>& out) {
-  while (!camera_ticks_.empty() && camera_ticks_.front() < before) {
-    const double stamp = camera_ticks_.front();
-    camera_ticks_.pop_front();
-    if (!have_output_ || stamp <= last_output_.stamp) continue;  // nothing to carry yet
-    ObstacleFrame frame = extrapolate(last_output_, stamp);
+std::optional<ObstacleFrame> Pipeline::step(SyncFrame frame) {
+  if (frame.kind == SyncFrame::Kind::kCarry) {
+    if (!have_output_ || frame.stamp <= last_output_.stamp) return std::nullopt;
     ++counters_.frames_out;
     ++counters_.frames_extrapolated;
-    out.push_back(std::move(frame));
+    return extrapolate(last_output_, frame.stamp);
   }
-}
-
-// Each camera's depth boxes nearest the tick within max_visual_gap (but `skip_camera`'s,
-// whose frame is the tick itself in camera mode).
-std::vector<Detection> Pipeline::visualNear(double stamp, int skip_camera) {
-  std::vector<Detection> out;
-  bool any = false;
-  for (int c = 0; c < static_cast<int>(rig_.cameras.size()); ++c) {
-    if (c == skip_camera) continue;
-    const VisualFrame* best = nearestOf(visual_, c, stamp, config_.pipeline.max_visual_gap);
-    if (!best) continue;
-    any = true;
-    out.insert(out.end(), best->detections.begin(), best->detections.end());
-  }
-  if (any) ++counters_.ticks_with_visual;
+  const auto t0 = std::chrono::steady_clock::now();
+  ObstacleFrame out = tick(frame);
+  timings_.add(
+      "frame",
+      std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - t0).count());
   return out;
 }
 
-// Each camera's 2D boxes nearest the tick within the boxes' lifetime.
-std::vector<CameraView> Pipeline::viewsNear(double stamp) const {
-  std::vector<CameraView> views;
-  for (int c = 0; c < static_cast<int>(rig_.cameras.size()); ++c) {
-    const BoxesFrame* best = nearestOf(boxes_, c, stamp, config_.pipeline.boxes_lifetime);
-    if (best) views.push_back(best->view);
+// The tick's detectors side by side: depth and color each on a thread of their own while
+// the LiDAR's runs here (they share nothing; their timings merge afterwards in one order).
+ObstacleFrame Pipeline::tick(SyncFrame& frame) {
+  Detected detected;
+  StageTimings lidar_timings, depth_timings, color_timings;
+  std::future<void> depth_task, color_task;
+  if (!frame.depth.empty())
+    depth_task =
+        std::async(std::launch::async, [&] { detectDepth(frame, detected, depth_timings); });
+  if (!frame.boxes.empty() || !frame.color.empty())
+    color_task =
+        std::async(std::launch::async, [&] { detected.views = viewsOf(frame, color_timings); });
+  detectLidar(frame, detected, lidar_timings);
+  if (depth_task.valid()) depth_task.get();
+  if (color_task.valid()) color_task.get();
+  timings_.merge(lidar_timings);
+  timings_.merge(depth_timings);
+  timings_.merge(color_timings);
+  if (detected.any_visual) ++counters_.ticks_with_visual;
+  if (mode_ == Mode::kCamera) {
+    detected.cloud = std::move(detected.depth_cloud);
+    detected.origin = detected.depth_origin;
   }
-  return views;
-}
 
-ObstacleFrame Pipeline::fuseAndTrack(Tick tick) {
-  std::vector<Detection> detections;
-  if (mode_ == Mode::kLidar) {
-    detections = std::move(tick.detections);
-  } else {
-    FusionInput in;
-    in.have_lidar = mode_ == Mode::kFused;
-    in.viewpoint = tick.origin;
-    if (in.have_lidar) {
-      in.lidar = std::move(tick.detections);
-      in.visual = visualNear(tick.stamp, -1);
-    } else {  // the tick is the primary camera's depth frame; the other cameras join it
-      in.visual = std::move(tick.detections);
-      std::vector<Detection> others = visualNear(tick.stamp, 0);
-      in.visual.insert(in.visual.end(), others.begin(), others.end());
-    }
-    in.views = viewsNear(tick.stamp);
-    if (!in.views.empty()) ++counters_.ticks_with_boxes;
-    FusionResult fused;
-    {
-      ScopedTimer t(timings_, "fusion");
-      fused = fuse(in, config_.fusion, config_.whole_box);
-    }
-    counters_.visual_fused += fused.stats.fused;
-    counters_.visual_dropped += fused.stats.dropped_visual;
-    counters_.visual_kept += fused.stats.kept_visual;
-    counters_.splits += fused.stats.split;
-    counters_.persons += fused.stats.persons;
-    detections = std::move(fused.detections);
-  }
-  // Camera results older than any later tick can use are dropped.
-  const double horizon =
-      tick.stamp - std::max(config_.pipeline.max_visual_gap, config_.pipeline.boxes_lifetime);
-  while (!visual_.empty() && visual_.front().stamp < horizon) visual_.pop_front();
-  while (!boxes_.empty() && boxes_.front().stamp < horizon) boxes_.pop_front();
-
+  Cloud cloud = std::move(detected.cloud);
+  std::vector<Detection> detections = fuseFrame(detected);
   ObstacleFrame obstacles;
   {
     ScopedTimer t(timings_, "tracking");
-    obstacles = tracker_.update(DetectionFrame{tick.stamp, detections, tick.origin}, &tick.cloud);
+    obstacles = tracker_.update(DetectionFrame{frame.stamp, detections, detected.origin}, &cloud);
   }
-  obstacles.stamp = tick.stamp;
+  obstacles.stamp = frame.stamp;
   obstacles.frame_id = config_.pipeline.world_frame;
   ++counters_.frames_out;
   last_output_ = obstacles;
   have_output_ = true;
-  last_.stamp = tick.stamp;
-  last_.body = tick.body;
-  last_.cloud = std::move(tick.cloud);
+  last_.stamp = frame.stamp;
+  last_.body = frame.world_from_body;
+  last_.cloud = std::move(cloud);
   last_.detections = std::move(detections);
   last_.obstacles = obstacles;
   return obstacles;
+}
+
+std::vector<Detection> Pipeline::fuseFrame(Detected& detected) {
+  if (mode_ == Mode::kLidar) return std::move(detected.lidar);
+  FusionInput in;
+  in.have_lidar = mode_ == Mode::kFused;
+  in.viewpoint = detected.origin;
+  if (in.have_lidar) {
+    in.lidar = std::move(detected.lidar);
+    in.visual = std::move(detected.visual);
+  } else {  // the tick is the primary camera's depth frame; the other cameras join it
+    in.visual = std::move(detected.primary);
+    in.visual.insert(in.visual.end(), detected.visual.begin(), detected.visual.end());
+  }
+  in.views = std::move(detected.views);
+  if (!in.views.empty()) ++counters_.ticks_with_boxes;
+  FusionResult fused;
+  {
+    ScopedTimer t(timings_, "fusion");
+    fused = fuse(in, config_.fusion, config_.whole_box);
+  }
+  counters_.visual_fused += fused.stats.fused;
+  counters_.visual_dropped += fused.stats.dropped_visual;
+  counters_.visual_kept += fused.stats.kept_visual;
+  counters_.splits += fused.stats.split;
+  counters_.persons += fused.stats.persons;
+  return std::move(fused.detections);
 }
 
 }  // namespace lvdot

@@ -34,6 +34,9 @@ class PoseBuffer {
   // buffered span are answered by the nearest pose if it lies within `max_gap` seconds;
   // otherwise (or between two poses further apart than 2·max_gap) there is no answer.
   std::optional<Pose> at(double stamp, double max_gap) const;
+  // The poses that answer at() for stamps in [from, to]: those inside, and one on each
+  // side (a fixed buffer copies itself).
+  PoseBuffer between(double from, double to) const;
   bool empty() const { return !fixed_ && poses_.empty(); }
   double newest() const;
   std::size_t size() const { return poses_.size(); }

@@ -13,6 +13,8 @@ namespace lvdot {
 nlohmann::json toJson(const StageTimings& timings);
 std::string formatTimingTable(const StageTimings& timings);
 nlohmann::json toJson(const PipelineCounters& counters);
+// {"odometry": {"received", "out_of_order", ...}, "lidar": ..., "ticks", "carries", "epochs"}
+nlohmann::json toJson(const SyncCounters& counters);
 // Writes `value` to `path` (pretty-printed); throws std::runtime_error naming the path.
 void writeJsonFile(const std::string& path, const nlohmann::json& value);
 
