@@ -3,7 +3,9 @@
 // IDLE_S (default 3) passed without a message after the first one, or WAIT_S (default 60)
 // without any, or on SIGINT/SIGTERM; every line is flushed as it is written.
 // It also calls /lvdot/get_dynamic_obstacles once, at the first frames with a dynamic
-// obstacle after the 50th, and prints "query: N obstacles, ordered|UNORDERED".
+// obstacle after the 50th, and prints "query: N obstacles, ordered|UNORDERED". With
+// use_sim_time under `rosbag play --clock` it prints the latency seen from outside the
+// node: each frame's receipt on the ROS clock (the bag's) minus its stamp.
 #include <ros/callback_queue.h>
 #include <ros/ros.h>
 
@@ -11,9 +13,11 @@
 #include <atomic>
 #include <cmath>
 #include <csignal>
+#include <cstdio>
 #include <iostream>
 #include <string>
 
+#include "lvdot/core/timing.hpp"
 #include "lvdot/io/tracks_jsonl.hpp"
 #include "obstacle_msg.hpp"
 
@@ -69,9 +73,12 @@ int main(int argc, char** argv) {
   lvdot::TracksWriter tracks(argv[1]);
   long received = 0;
   bool queried = false;
+  lvdot::StageTimings latency;
   ros::WallTime last = ros::WallTime::now();
   ros::NodeHandle nh;
   const auto on_array = [&](const boost::shared_ptr<const lvdot::ros1::msg::ObstacleArray>& m) {
+    const ros::Time now = ros::Time::now();
+    if (!now.isZero()) latency.add("receipt", 1000.0 * (now - m->header.stamp).toSec());
     const lvdot::ObstacleFrame frame = lvdot::ros1::fromObstacleArray(*m);
     tracks.write(frame);
     ++received;
@@ -88,6 +95,12 @@ int main(int argc, char** argv) {
   }
   queue.callAvailable();
   std::cout << "lvdot_listen: " << received << " frames to " << argv[1] << "\n";
+  const lvdot::TimingSummary age = latency.summary("receipt");
+  if (age.count > 0)
+    std::printf(
+        "lvdot_listen: latency (receipt on the ROS clock minus stamp), %zu frames: "
+        "median %.1f ms, p95 %.1f ms\n",
+        age.count, age.median_ms, age.p95_ms);
   ros::shutdown();
   return 0;
 }

@@ -51,6 +51,8 @@ for i in $(seq 30); do
   sleep 0.5
 done
 
+# The bag's clock for everyone, so that latency is receipt (or publication) minus stamp.
+rosparam set /use_sim_time true
 mkdir -p "$tmp/live"
 "$listen" "$tmp/live/tracks.jsonl" 3 60 >"$tmp/listen.log" 2>&1 &
 listen_pid=$!
@@ -66,7 +68,8 @@ done
 sleep 1.5  # rosbag play waits only 0.2 s for its subscribers
 
 start=$(date +%s%N)
-rosbag play -q "$tmp/sim/scene.bag" >"$tmp/play.log" 2>&1 || fail "rosbag play failed"
+rosbag play -q --clock --hz 1000 "$tmp/sim/scene.bag" >"$tmp/play.log" 2>&1 ||
+  fail "rosbag play failed"
 echo "ros_integration: played the bag in $((($(date +%s%N) - start) / 1000000)) ms"
 sleep 1.0                                     # let the node empty its queues
 stop "$node_pid"                              # it flushes and publishes what it holds
@@ -76,6 +79,8 @@ grep -q "added latency" "$tmp/node.log" || fail "no latency summary in the node'
 grep -q "query: [1-9][0-9]* obstacles, ordered" "$tmp/listen.log" ||
   fail "the service query gave no dynamic obstacles in order: $(grep query "$tmp/listen.log")"
 grep query "$tmp/listen.log"
+grep latency "$tmp/listen.log" || fail "no latency from lvdot_listen"
+grep -q "stamp to publication" "$tmp/node.log" || fail "no stamp-to-publication latency in the log"
 grep "lvdot_node" "$tmp/node.log" | sed 's/^\[ INFO\] \[[0-9.]*\]: //' | grep -E "messages|latency|^  *[a-z]" || true
 grep -A8 "per-stage timing" "$tmp/node.log" | tail -n +2 || true
 
