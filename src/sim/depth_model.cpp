@@ -87,13 +87,18 @@ std::vector<Solid> solidsInView(const Scene& scene, const Pose& world_to_cam,
   return out;
 }
 
-// Stereo matching fails along depth jumps: the far side of an edge often has no value.
-void edgeHoles(std::vector<double>& z, int width, int height, const DepthOptions& o, Rng& rng) {
-  std::vector<std::uint8_t> far_side(z.size(), 0);
+// Stereo matching fails along depth jumps: the far side of an edge often has no value,
+// and now and then one that lies between the two sides (a flying pixel).
+void edgeArtifacts(std::vector<double>& z, int width, int height, const DepthOptions& o, Rng& rng) {
+  // The nearer neighbour's depth across a jump, on the far side's pixel; 0: no edge.
+  std::vector<double> near_side(z.size(), 0.0);
   const auto mark = [&](int a, int b) {
     const double za = z[a], zb = z[b];
     if (!std::isfinite(za) || !std::isfinite(zb)) return;
-    if (std::abs(za - zb) > o.edge_jump * (1.0 + std::min(za, zb))) far_side[za > zb ? a : b] = 1;
+    if (std::abs(za - zb) > o.edge_jump * (1.0 + std::min(za, zb))) {
+      double& n = near_side[za > zb ? a : b];
+      n = n > 0.0 ? std::min(n, std::min(za, zb)) : std::min(za, zb);
+    }
   };
   for (int v = 0; v < height; ++v) {
     for (int u = 0; u < width; ++u) {
@@ -102,9 +107,15 @@ void edgeHoles(std::vector<double>& z, int width, int height, const DepthOptions
       if (v + 1 < height) mark(k, k + width);
     }
   }
-  if (!(o.edge_hole_prob > 0.0)) return;
+  const bool holes = o.edge_hole_prob > 0.0, flying = o.flying_pixel_prob > 0.0;
+  if (!holes && !flying) return;
   for (std::size_t k = 0; k < z.size(); ++k) {
-    if (far_side[k] && rng.bernoulli(o.edge_hole_prob)) z[k] = kInf;
+    if (!(near_side[k] > 0.0)) continue;
+    if (holes && rng.bernoulli(o.edge_hole_prob)) {
+      z[k] = kInf;
+    } else if (flying && rng.bernoulli(o.flying_pixel_prob)) {
+      z[k] = near_side[k] + rng.uniform(0.1, 0.9) * (z[k] - near_side[k]);
+    }
   }
 }
 
@@ -143,7 +154,7 @@ DepthResult renderDepth(const Scene& scene, int num_actors, const Pose& world_to
       }
     }
   }
-  edgeHoles(z, w, h, o, rng);
+  edgeArtifacts(z, w, h, o, rng);
   result.frame.depth = cv::Mat(h, w, CV_32FC1);
   const DepthNoise noise(o.hole_rate);
   for (int v = 0; v < h; ++v) {

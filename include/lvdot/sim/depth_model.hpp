@@ -1,6 +1,7 @@
 #pragma once
 // A RealSense D435i-like depth camera: z-depth in metres (CV_32FC1), noise growing with
-// z², random holes, holes along depth discontinuities, nothing beyond the maximum range.
+// z², random holes, holes and flying pixels along depth discontinuities, nothing beyond the
+// maximum range.
 #include <vector>
 
 #include "lvdot/core/camera.hpp"
@@ -19,6 +20,11 @@ struct DepthOptions {
   double hole_rate = 0.02;      // random pixels without a return
   double edge_hole_prob = 0.5;  // far-side pixel at a depth jump left empty
   double edge_jump = 0.05;      // jump threshold: edge_jump · z + edge_jump metres
+  // Flying pixels: a far-side pixel at a depth jump that is not left empty reads, with
+  // this chance, a depth between the two sides (uniform in the middle 80 %), as a D435i's
+  // stereo matcher blends a person with the wall behind; with edge_hole_prob 0.5 that is
+  // 4 % of the edge pixels. 0: none.
+  double flying_pixel_prob = 0.08;
   double min_range = 0.2, max_range = 10.0;
 };
 
