@@ -99,6 +99,7 @@ json options(const SimOptions& o) {
         {"hole_rate", d.hole_rate},
         {"edge_hole_prob", d.edge_hole_prob},
         {"edge_jump", d.edge_jump},
+        {"flying_pixel_prob", d.flying_pixel_prob},
         {"min_range", d.min_range},
         {"max_range", d.max_range}}},
       {"color",
@@ -109,12 +110,26 @@ json options(const SimOptions& o) {
         {"miss_rate", c.miss_rate},
         {"false_positive_rate", c.false_positive_rate},
         {"min_visible", c.min_visible},
-        {"min_height_px", c.min_height_px}}},
+        {"min_height_px", c.min_height_px},
+        {"visible_part", c.visible_part},
+        {"smooth_misses", c.smooth_misses},
+        {"range_half_px", c.range_half_px},
+        {"range_width_px", c.range_width_px},
+        {"occlusion_half", c.occlusion_half},
+        {"occlusion_width", c.occlusion_width},
+        {"static_false_positives", c.static_false_positives},
+        {"decoy_height", c.decoy_height},
+        {"latency_min", c.latency_min},
+        {"latency_max", c.latency_max}}},
       {"odometry",
        {{"enabled", o.odometry.enabled},
         {"rate", o.odometry.rate},
         {"position_sigma", o.odometry.position_sigma},
-        {"yaw_sigma", o.odometry.yaw_sigma}}},
+        {"yaw_sigma", o.odometry.yaw_sigma},
+        {"position_walk", o.odometry.position_walk},
+        {"yaw_walk", o.odometry.yaw_walk}}},
+      {"calibration",
+       {{"translation", o.calibration.translation}, {"rotation_deg", o.calibration.rotation_deg}}},
   };
   // Only when on: instantaneous scans keep the meta of every earlier run.
   if (l.sweep_time > 0.0) {
@@ -137,9 +152,10 @@ nlohmann::json cameras(const SensorRig& rig) {
 
 }  // namespace
 
-nlohmann::json simulationMeta(const World& world, const SensorRig& rig, const SimOptions& o) {
+nlohmann::json simulationMeta(const World& world, const SensorRig& rig, const SimOptions& o,
+                              const SensorRig* true_rig) {
   const Box3 room = world.room.interior();
-  return {
+  nlohmann::json out = {
       {"generator", "lvdot::sim::Simulator"},
       {"scenario", world.scenario},
       {"seed", world.seed},
@@ -152,6 +168,9 @@ nlohmann::json simulationMeta(const World& world, const SensorRig& rig, const Si
       {"options", options(o)},
       {"rig", {{"body_to_lidar", matrix(rig.body_to_lidar)}, {"cameras", cameras(rig)}}},
   };
+  // The mounts the sensors were rendered with, when they differ from the reported ones.
+  if (true_rig) out["true_rig"] = {{"cameras", cameras(*true_rig)}};
+  return out;
 }
 
 }  // namespace lvdot::sim

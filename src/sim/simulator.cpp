@@ -2,9 +2,11 @@
 
 #include "lvdot/config.hpp"
 
+#include <algorithm>
 #include <cmath>
 #include <nlohmann/json.hpp>
 #include <stdexcept>
+#include <tuple>
 
 namespace lvdot::sim {
 
@@ -33,6 +35,17 @@ void requireRate(bool enabled, double rate, const char* name) {
 // The configuration's default mounts, so simulated data and the pipeline agree by default.
 SensorRig defaultRig() {
   return RigConfig{}.toRig();
+}
+
+SimOptions SimOptions::oracle() {
+  SimOptions o;
+  o.odometry.position_sigma = o.odometry.yaw_sigma = 0.0;
+  o.odometry.position_walk = o.odometry.yaw_walk = 0.0;
+  o.calibration.translation = o.calibration.rotation_deg = 0.0;
+  o.depth.flying_pixel_prob = 0.0;
+  o.color.visible_part = o.color.smooth_misses = o.color.static_false_positives = false;
+  o.color.latency_min = o.color.latency_max = 0.0;
+  return o;
 }
 
 Simulator::Simulator(World world, SensorRig rig, SimOptions options)
@@ -67,6 +80,14 @@ Simulator::Simulator(World world, SensorRig rig, SimOptions options)
     sc.offset_ns = toNs(offsets[s]);
     sc.count = end_ns > sc.offset_ns ? (end_ns - sc.offset_ns - 1) / sc.period_ns + 1 : 0;
   }
+  if (!(o.color.latency_min >= 0.0 && o.color.latency_max >= o.color.latency_min &&
+        o.color.latency_max <= 10.0))
+    throw std::invalid_argument("simulator: color latency must satisfy 0 <= min <= max <= 10 s");
+  true_rig_ = miscalibrated(rig_, o.calibration,
+                            [&](int camera) { return rngFor(kCalibration, 0, camera); });
+  odometry_error_ = OdometryError(
+      o.odometry, o.duration, [&](std::int64_t knot) { return rngFor(kOdometryDrift, knot, 0); });
+  decoys_ = personLikeStatics(world_, o.color.decoy_height);
 }
 
 Simulator::Simulator(const std::string& scenario, std::uint64_t seed, const SensorRig& rig,
@@ -90,17 +111,32 @@ std::int64_t Simulator::frameCount(Stream s) const {
 }
 
 Rng Simulator::rngFor(Stream s, std::int64_t index, int camera) const {
-  // Camera 0 keeps the one-camera streams (and so every earlier figure) unchanged.
-  const std::uint64_t cam = camera == 0 ? 0 : mix(static_cast<std::uint64_t>(camera));
-  return Rng(mix(mix(world_.seed) ^
-                 mix((static_cast<std::uint64_t>(s) << 48) ^ static_cast<std::uint64_t>(index))) ^
-             cam);
+  return rngFor(static_cast<std::uint64_t>(s), index, camera);
 }
 
+Rng Simulator::rngFor(std::uint64_t stream, std::int64_t index, int camera) const {
+  // Camera 0 keeps the one-camera streams (and so every earlier figure) unchanged.
+  const std::uint64_t cam = camera == 0 ? 0 : mix(static_cast<std::uint64_t>(camera));
+  return Rng(mix(mix(world_.seed) ^ mix((stream << 48) ^ static_cast<std::uint64_t>(index))) ^ cam);
+}
+
+// The true rig's camera: what the sensors see from (rig_ is what is reported).
 const CameraRig& Simulator::cameraAt(int camera) const {
-  if (camera < 0 || static_cast<std::size_t>(camera) >= rig_.cameras.size())
+  if (camera < 0 || static_cast<std::size_t>(camera) >= true_rig_.cameras.size())
     throw std::out_of_range("simulator: no camera " + std::to_string(camera));
-  return rig_.cameras[static_cast<std::size_t>(camera)];
+  return true_rig_.cameras[static_cast<std::size_t>(camera)];
+}
+
+std::int64_t Simulator::deliveryNs(std::int64_t index, int camera) const {
+  const DetectorOptions& o = options_.color;
+  const std::int64_t t = timeNs(kColor, index);
+  if (!(o.latency_max > 0.0)) return t;
+  Rng rng = rngFor(kColorLatency, index, camera);
+  return t + std::llround(1e9 * rng.uniform(o.latency_min, o.latency_max));
+}
+
+double Simulator::deliveryOf(std::int64_t index, int camera) const {
+  return options_.start_stamp + 1e-9 * deliveryNs(index, camera);
 }
 
 LidarResult Simulator::lidarScan(std::int64_t index) const {
@@ -136,26 +172,17 @@ Detections2D Simulator::detections(std::int64_t index, int camera) const {
   const std::vector<ActorState> actors = world_.actorsAt(t);
   Rng rng = rngFor(kColor, index, camera);
   Detections2D d =
-      detectPeople(world_.sceneOf(actors), actors, world_.robotPose(t) * c.body_to_color, c.color,
-                   options_.color, rng);
+      detectPeople(world_.sceneOf(actors), actors, decoys_, world_.robotPose(t) * c.body_to_color,
+                   c.color, options_.color, rng);
   d.stamp = stampOf(kColor, index);
   d.camera = camera;
   return d;
 }
 
 OdometryMsg Simulator::odometry(std::int64_t index) const {
-  OdometryMsg msg{stampOf(kOdometry, index), world_.robotPose(timeOf(kOdometry, index))};
-  const OdometryOptions& o = options_.odometry;
-  if (o.position_sigma > 0.0 || o.yaw_sigma > 0.0) {
-    Rng rng = rngFor(kOdometry, index);
-    msg.pose.translation() +=
-        Eigen::Vector3d(rng.normal(0, o.position_sigma), rng.normal(0, o.position_sigma),
-                        rng.normal(0, o.position_sigma));
-    msg.pose.linear() =
-        Eigen::AngleAxisd(rng.normal(0, o.yaw_sigma), Eigen::Vector3d::UnitZ()).toRotationMatrix() *
-        msg.pose.linear();
-  }
-  return msg;
+  const double t = timeOf(kOdometry, index);
+  Rng rng = rngFor(kOdometry, index);
+  return {stampOf(kOdometry, index), odometry_error_.apply(world_.robotPose(t), t, rng)};
 }
 
 std::int64_t Simulator::nearestDepthFrame(std::int64_t t_ns) const {
@@ -218,23 +245,56 @@ void Simulator::finalizeTruth(bool all) {
   }
 }
 
+// The color frame delivered next, taken off the queue. Frames join the queue at their
+// stamp (every camera in turn); one that joins later is delivered no earlier than its
+// stamp, so the queue's first is final once it is not after the next frame's stamp.
+std::optional<Simulator::Delivery> Simulator::nextDelivery() {
+  Schedule& sc = schedule_[kColor];
+  const auto first = [this] {
+    return std::min_element(color_queue_.begin(), color_queue_.end(), [](auto& a, auto& b) {
+      return std::tie(a.ns, a.index, a.camera) < std::tie(b.ns, b.index, b.camera);
+    });
+  };
+  while (sc.next < sc.count && (color_queue_.empty() || first()->ns > timeNs(kColor, sc.next))) {
+    color_queue_.push_back({deliveryNs(sc.next, sc.camera), sc.next, sc.camera});
+    if (static_cast<std::size_t>(++sc.camera) >= rig_.cameras.size()) {
+      sc.camera = 0;
+      ++sc.next;
+    }
+  }
+  if (color_queue_.empty()) return std::nullopt;
+  return *first();
+}
+
 std::optional<SensorMessage> Simulator::next() {
   int best = -1;
-  for (int s = 0; s < kNumStreams; ++s) {
+  std::int64_t best_ns = 0;
+  for (int s = 0; s < kColor; ++s) {
     const Schedule& sc = schedule_[s];
     if (sc.next >= sc.count) continue;
-    if (best < 0 || timeNs(Stream(s), sc.next) < timeNs(Stream(best), schedule_[best].next))
+    if (best < 0 || timeNs(Stream(s), sc.next) < best_ns) {
       best = s;
+      best_ns = timeNs(Stream(s), sc.next);
+    }
+  }
+  // Color comes last in a tie, as its stream index says.
+  const std::optional<Delivery> color = nextDelivery();
+  if (color && (best < 0 || color->ns < best_ns)) {
+    color_queue_.erase(std::find_if(color_queue_.begin(), color_queue_.end(), [&](auto& d) {
+      return d.index == color->index && d.camera == color->camera;
+    }));
+    SensorMessage msg = emit(kColor, color->index, color->camera);
+    finalizeTruth(false);
+    return msg;
   }
   if (best < 0) {
     finalizeTruth(true);
     return std::nullopt;
   }
-  // Depth and color frames come from every camera in turn, at the same stamp.
+  // Depth frames come from every camera in turn, at the same stamp.
   Schedule& sc = schedule_[best];
-  const bool per_camera = best == kDepth || best == kColor;
   SensorMessage msg = emit(Stream(best), sc.next, sc.camera);
-  if (!per_camera || static_cast<std::size_t>(++sc.camera) >= rig_.cameras.size()) {
+  if (best != kDepth || static_cast<std::size_t>(++sc.camera) >= rig_.cameras.size()) {
     sc.camera = 0;
     ++sc.next;
   }
@@ -243,7 +303,9 @@ std::optional<SensorMessage> Simulator::next() {
 }
 
 nlohmann::json Simulator::meta() const {
-  return simulationMeta(world_, rig_, options_);
+  const CalibrationErrorOptions& c = options_.calibration;
+  const bool exact = !(c.translation > 0.0) && !(c.rotation_deg > 0.0);
+  return simulationMeta(world_, rig_, options_, exact ? nullptr : &true_rig_);
 }
 
 }  // namespace lvdot::sim

@@ -1,8 +1,11 @@
 #pragma once
-// Streams simulated sensor messages (odometry, LiDAR, depth, 2D person detections) in stamp
-// order, with ground truth per LiDAR scan. Every frame is a pure function of (world, rig,
-// options, frame index): nothing is pre-rendered and memory does not grow with duration
-// (apart from the truth frames themselves).
+// Streams simulated sensor messages (odometry, LiDAR, depth, 2D person detections) in the
+// order a robot receives them, with ground truth per LiDAR scan. Every frame is a pure
+// function of (world, rig, options, frame index, seed): nothing is pre-rendered and memory
+// does not grow with duration (apart from the truth frames and one odometry drift knot a
+// second). By default the sensors are honest (see SimOptions); SimOptions::oracle() gives
+// the earlier exact odometry, exact extrinsics, edge holes without flying pixels and the
+// near-oracle 2D detector without latency.
 #include <cstdint>
 #include <deque>
 #include <map>
@@ -14,19 +17,14 @@
 #include "lvdot/core/messages.hpp"
 #include "lvdot/core/rig.hpp"
 #include "lvdot/core/types.hpp"
+#include "lvdot/sim/calibration_error.hpp"
 #include "lvdot/sim/depth_model.hpp"
 #include "lvdot/sim/lidar_model.hpp"
+#include "lvdot/sim/odometry_error.hpp"
 #include "lvdot/sim/person_detector.hpp"
 #include "lvdot/sim/world.hpp"
 
 namespace lvdot::sim {
-
-struct OdometryOptions {
-  bool enabled = true;
-  double rate = 100.0;
-  double position_sigma = 0.0;  // metres per axis, white noise on every message
-  double yaw_sigma = 0.0;       // radians
-};
 
 struct SimOptions {
   double duration = 20.0;             // seconds; messages with relative time < duration
@@ -34,9 +32,16 @@ struct SimOptions {
   LidarOptions lidar;
   DepthOptions depth;
   DetectorOptions color;
-  OdometryOptions odometry;
+  OdometryOptions odometry;  // noise and drift on by default (odometry_error.hpp)
+  // The rig the simulator renders with is the one it was given (and reports) with this
+  // calibration error; 0, 0: exact.
+  CalibrationErrorOptions calibration;
   int observable_min_lidar_points = 5;    // observable: this many LiDAR returns…
   int observable_min_depth_pixels = 150;  // …or this many pixels in the nearest depth frame
+
+  // Every realism feature off: exact odometry and extrinsics, no flying pixels, the
+  // near-oracle 2D detector without latency (the sensors of the figures before issue 11).
+  static SimOptions oracle();
 };
 
 // Mid-360 on top of the body, one D435i looking forward from (0.1, 0, 0).
@@ -53,7 +58,12 @@ class Simulator {
   Simulator(const std::string& scenario, std::uint64_t seed, const SensorRig& rig = defaultRig(),
             const SimOptions& options = {});
 
-  // The next message in stamp order; none once the duration is over.
+  // The next message in delivery order; none once the duration is over. Every message is
+  // delivered at its stamp (ties: odometry, LiDAR, depth, color, cameras in rig order),
+  // except the 2D detections: they keep their image's stamp and are delivered
+  // deliveryOf() later, after everything stamped before that (as a real detector's boxes
+  // reach a consumer late). Stamps are therefore in order within each stream, not across
+  // them.
   std::optional<SensorMessage> next();
   // Truth frames, one per emitted scan, in order. A frame appears once the depth frame
   // nearest to its scan has been rendered (at most one depth period later); all are
@@ -63,7 +73,10 @@ class Simulator {
   nlohmann::json meta() const;
 
   const World& world() const { return world_; }
+  // The rig as given: the one reported (bag tf, meta) and that the pipeline is told of.
   const SensorRig& rig() const { return rig_; }
+  // The rig the sensors are rendered with: rig() with the calibration error.
+  const SensorRig& trueRig() const { return true_rig_; }
   const SimOptions& options() const { return options_; }
 
   // Frame `index` of one stream, rendered on demand (the stamps are left at 0 in the
@@ -75,6 +88,9 @@ class Simulator {
   OdometryMsg odometry(std::int64_t index) const;
   double stampOf(Stream stream, std::int64_t index) const;
   double timeOf(Stream stream, std::int64_t index) const;  // relative to start_stamp
+  // When color frame `index`'s boxes are delivered (absolute, as stamps): its stamp plus a
+  // latency drawn per frame and camera in [latency_min, latency_max].
+  double deliveryOf(std::int64_t index, int camera = 0) const;
   // Frames of the stream within the duration (0 when disabled).
   std::int64_t frameCount(Stream stream) const;
 
@@ -89,9 +105,19 @@ class Simulator {
     std::int64_t depth_index = -1;  // nearest depth frame, -1 when there is none
   };
 
+  struct Delivery {  // a color frame waiting for its delivery time
+    std::int64_t ns = 0, index = 0;
+    int camera = 0;
+  };
+  // Generators of the derived draws, apart from every stream's own.
+  enum Draw : std::uint64_t { kOdometryDrift = 16, kColorLatency, kCalibration };
+
   std::int64_t timeNs(Stream s, std::int64_t index) const;
+  std::int64_t deliveryNs(std::int64_t index, int camera) const;
   std::int64_t nearestDepthFrame(std::int64_t t_ns) const;
   Rng rngFor(Stream s, std::int64_t index, int camera = 0) const;
+  Rng rngFor(std::uint64_t stream, std::int64_t index, int camera) const;
+  std::optional<Delivery> nextDelivery();
   const CameraRig& cameraAt(int camera) const;
   SensorMessage emit(Stream s, std::int64_t index, int camera);
   void finalizeTruth(bool all);
@@ -99,6 +125,10 @@ class Simulator {
   World world_;
   SensorRig rig_;
   SimOptions options_;
+  SensorRig true_rig_;
+  OdometryError odometry_error_;
+  std::vector<Cylinder> decoys_;       // person-like statics for the 2D detector
+  std::vector<Delivery> color_queue_;  // color frames past their stamp, not yet delivered
   Schedule schedule_[kNumStreams];
   std::vector<TruthFrame> truth_;
   std::deque<PendingTruth> pending_;
@@ -106,7 +136,9 @@ class Simulator {
   std::int64_t last_depth_ = -1;
 };
 
-// The meta block on its own (Simulator::meta uses it).
-nlohmann::json simulationMeta(const World& world, const SensorRig& rig, const SimOptions& options);
+// The meta block on its own (Simulator::meta uses it); `true_rig`, when given, is the rig
+// the sensors were rendered with (written as "true_rig").
+nlohmann::json simulationMeta(const World& world, const SensorRig& rig, const SimOptions& options,
+                              const SensorRig* true_rig = nullptr);
 
 }  // namespace lvdot::sim
