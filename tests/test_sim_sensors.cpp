@@ -36,8 +36,10 @@ Person standing(int id, double x, double y, double radius = 0.25, double height 
   return p;
 }
 
-SimOptions quiet() {  // no random misses or false positives: deterministic expectations
-  SimOptions o;
+// No random misses or false positives: deterministic expectations. The oracle sensors
+// (exact extrinsics, the whole-box detector) that the geometry below is written for.
+SimOptions quiet() {
+  SimOptions o = SimOptions::oracle();
   o.duration = 1.0;
   o.color.miss_rate = 0.0;
   o.color.false_positive_rate = 0.0;

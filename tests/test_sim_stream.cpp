@@ -1,6 +1,7 @@
 // The simulator's message stream: determinism, order, rates, ground truth, meta.
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <cmath>
 #include <cstring>
 #include <nlohmann/json.hpp>
@@ -85,15 +86,23 @@ TEST(SimSimulator, SameSeedGivesIdenticalStream) {
 
 TEST(SimSimulator, DifferentSeedGivesDifferentStream) {
   const Fingerprint a = run("office", 5, 0.5), b = run("office", 6, 0.5);
-  EXPECT_EQ(a.stamps, b.stamps);  // same schedule …
-  EXPECT_NE(a.hash, b.hash);      // … different content
+  // The same schedule (the 2D boxes' delivery, drawn per seed, may interleave otherwise) …
+  const auto schedule = [](const Fingerprint& f) {
+    std::vector<std::pair<std::size_t, double>> s;
+    for (std::size_t i = 0; i < f.stamps.size(); ++i) s.emplace_back(f.kinds[i], f.stamps[i]);
+    std::sort(s.begin(), s.end());
+    return s;
+  };
+  EXPECT_EQ(schedule(a), schedule(b));
+  EXPECT_NE(a.hash, b.hash);  // … different content
 }
 
-TEST(SimSimulator, EveryPresetRunsTwoSecondsInStampOrder) {
+// In stamp order, but for the 2D boxes: they come late, each stream's stamps still in order.
+TEST(SimSimulator, EveryPresetRunsTwoSecondsInDeliveryOrder) {
   for (const std::string& name : presetNames()) {
     Simulator sim(name, 3, defaultRig(), shortRun(2.0));
     int counts[std::variant_size_v<SensorMessage>] = {};
-    double last = 0.0;
+    double last = 0.0, last_boxes = 0.0;
     std::vector<double> scan_stamps;
     bool first = true;
     while (auto msg = sim.next()) {
@@ -101,9 +110,15 @@ TEST(SimSimulator, EveryPresetRunsTwoSecondsInStampOrder) {
       if (first) {
         EXPECT_EQ(stamp, 1700000000.0);
       }
-      EXPECT_GE(stamp, last);
       first = false;
-      last = stamp;
+      if (std::holds_alternative<Detections2D>(*msg)) {
+        EXPECT_GE(stamp, last_boxes);
+        EXPECT_LT(stamp, last) << "delivered after later stamps of the other streams";
+        last_boxes = stamp;
+      } else {
+        EXPECT_GE(stamp, last);
+        last = stamp;
+      }
       ++counts[msg->index()];
       if (std::holds_alternative<LidarScan>(*msg)) scan_stamps.push_back(stamp);
     }
@@ -155,8 +170,10 @@ TEST(SimSimulator, RatesAndSensorsAreConfigurable) {
   EXPECT_TRUE(empty.truth().empty());
 }
 
-TEST(SimSimulator, OdometryIsTheRobotsTruePose) {
-  Simulator sim("moving_robot", 4, defaultRig(), shortRun(0.5));
+TEST(SimSimulator, OracleOdometryIsTheRobotsTruePose) {
+  SimOptions o = SimOptions::oracle();  // the default odometry errs (test_sim_realism.cpp)
+  o.duration = 0.5;
+  Simulator sim("moving_robot", 4, defaultRig(), o);
   int n = 0;
   while (auto m = sim.next()) {
     if (const auto* o = std::get_if<OdometryMsg>(&*m)) {
