@@ -2,8 +2,10 @@
 // the pipeline's per-camera stages and the fusion of boxes that two cameras see.
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <fstream>
 #include <opencv2/core.hpp>
+#include <tuple>
 
 #include "lvdot/eval/metrics.hpp"
 #include "lvdot/fusion/fusion.hpp"
@@ -104,7 +106,13 @@ TEST(MultiCamera, SimulatorStreamsEveryCameraAtTheSameStamps) {
     EXPECT_EQ(cv::norm(front.depth, single[i].depth, cv::NORM_INF), 0.0);
     EXPECT_GT(cv::norm(rear.depth, front.depth, cv::NORM_INF), 0.0);
   }
-  ASSERT_FALSE(boxes.empty());
+  // Each camera's boxes of a frame share its stamp; their delivery, drawn per camera, may
+  // come in either order.
+  ASSERT_GE(boxes.size(), 2u);
+  std::sort(boxes.begin(), boxes.end(), [](const Detections2D& a, const Detections2D& b) {
+    return std::tie(a.stamp, a.camera) < std::tie(b.stamp, b.camera);
+  });
+  EXPECT_EQ(boxes[0].camera, 0);
   EXPECT_EQ(boxes[1].camera, 1);
   EXPECT_EQ(boxes[1].stamp, boxes[0].stamp);
   EXPECT_THROW(two.depthFrame(0, 2), std::out_of_range);
