@@ -11,6 +11,9 @@ SimulationBagSummary writeSimulationBag(
   BagWriter writer(path, simulator.rig(), topics, frames, camera_topics, transport);
   while (const auto message = simulator.next()) {
     if (const auto* det = std::get_if<Detections2D>(&*message)) {
+      // The color image's camera_info, at the image's stamp (the simulator delivers the
+      // boxes 30–60 ms later). The boxes themselves are not written to the bag: they go to
+      // `on_detections` (det2d.jsonl) with their image stamps and no delivery time.
       writer.writeColorInfo(det->stamp, det->camera);
       if (on_detections) on_detections(*det);
       ++summary.detections;
