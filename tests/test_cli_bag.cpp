@@ -3,7 +3,6 @@
 #include <gtest/gtest.h>
 
 #include <unistd.h>
-#include <cmath>
 #include <filesystem>
 #include <fstream>
 #include <nlohmann/json.hpp>
@@ -44,25 +43,6 @@ const std::string& simDir() {
   return bag.dir;
 }
 
-// The bag's run and the demo's score alike. Not to the last digit: the demo's simulated
-// detector delivers its boxes 30–60 ms after their stamps, while `lvdot run --det2d` joins
-// det2d.jsonl by stamp (the file has no delivery time), so a fusion tick of the demo may
-// miss boxes the replay has. With the latency off (SimOptions) the two are identical.
-void expectAlike(const std::string& from_bag, const std::string& from_demo) {
-  const auto bag = nlohmann::json::parse(from_bag);
-  const auto demo = nlohmann::json::parse(from_demo);
-  ASSERT_EQ(bag["curve"].size(), demo["curve"].size());
-  const int truth = demo["gt_objects"].get<int>();
-  EXPECT_EQ(bag["gt_objects"], truth);
-  for (std::size_t i = 0; i < bag["curve"].size(); ++i) {
-    const auto &b = bag["curve"][i], &d = demo["curve"][i];
-    for (const char* k : {"tp", "fp", "fn"})
-      EXPECT_LE(std::abs(b[k].get<int>() - d[k].get<int>()), 0.03 * truth)
-          << k << " at " << b["iou"];
-  }
-  EXPECT_LE(std::abs(bag["id_switches"].get<int>() - demo["id_switches"].get<int>()), 1);
-}
-
 }  // namespace
 
 TEST(CliBag, SimulatedBagTrackedFromTheBagScoresAsTheDemo) {
@@ -78,7 +58,7 @@ TEST(CliBag, SimulatedBagTrackedFromTheBagScoresAsTheDemo) {
   const Result from_demo =
       run("eval --json --truth " + demo + "/truth.json --tracks " + demo + "/tracks.jsonl");
   ASSERT_EQ(from_bag.code, 0) << from_bag.output;
-  expectAlike(from_bag.output, from_demo.output);
+  EXPECT_EQ(from_bag.output, from_demo.output);  // the same metrics, to the last digit
   const nlohmann::json summary = readJson(out + "/summary.json");
   EXPECT_EQ(summary["pipeline"]["scans_processed"], 40);
   // Each scan took the nearest of the 15 Hz depth frames and 2D boxes; the rest were read,
@@ -109,9 +89,20 @@ TEST(CliBag, TwoCameraBagTrackedFromTheBagScoresAsTheDemo) {
   const Result from_demo =
       run("eval --json --truth " + dir + "/demo/truth.json --tracks " + dir + "/demo/tracks.jsonl");
   ASSERT_EQ(from_bag.code, 0) << from_bag.output;
-  // The rear mount goes through tf_static's quaternion, which moves the boxes by ~1e-16 m.
-  expectAlike(from_bag.output, from_demo.output);
-  EXPECT_GT(nlohmann::json::parse(from_bag.output)["thresholds"][0]["tp"].get<int>(), 20);
+  // The same counts; the rear mount goes through tf_static's quaternion, which moves the
+  // boxes by ~1e-16 m.
+  const auto bag = nlohmann::json::parse(from_bag.output);
+  const auto demo = nlohmann::json::parse(from_demo.output);
+  ASSERT_EQ(bag["curve"].size(), demo["curve"].size());
+  for (std::size_t i = 0; i < bag["curve"].size(); ++i) {
+    const auto &b = bag["curve"][i], &d = demo["curve"][i];
+    for (const char* k : {"tp", "fp", "fn"}) EXPECT_EQ(b[k], d[k]) << k << " at " << b["iou"];
+    if (!d["position_error"].is_null()) {
+      EXPECT_NEAR(b["position_error"].get<double>(), d["position_error"].get<double>(), 1e-12);
+    }
+  }
+  EXPECT_EQ(bag["id_switches"], demo["id_switches"]);
+  EXPECT_GT(bag["thresholds"][0]["tp"].get<int>(), 20);
   const nlohmann::json summary = readJson(dir + "/run/summary.json");
   EXPECT_EQ(summary["pipeline"]["depth_processed"], 90);  // 45 frames of each camera
   EXPECT_EQ(summary["pipeline"]["boxes_processed"], 90);

@@ -66,9 +66,6 @@ SensorRig writtenRig() {
 sim::Simulator twoCameraRun() {
   sim::SimOptions options;
   options.duration = 2.0;
-  // Replayed boxes join the bag by stamp (det2d.jsonl has no delivery time), so the direct
-  // run must see them at their stamps too for the two to agree.
-  options.color.latency_min = options.color.latency_max = 0.0;
   return sim::Simulator("office", 1, writtenRig(), options);
 }
 

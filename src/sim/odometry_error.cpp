@@ -40,6 +40,13 @@ Eigen::Vector4d OdometryError::drift(double t) const {
   return (1.0 - a) * knots_[j] + a * knots_[j + 1];
 }
 
+Eigen::Vector3d OdometryError::toOdometryWorld(const Eigen::Vector3d& point, const Pose& body,
+                                               double t) const {
+  const Eigen::Vector4d e = drift(t);
+  const Eigen::Vector3d at = body.translation();
+  return Eigen::AngleAxisd(e[3], Eigen::Vector3d::UnitZ()) * (point - at) + at + e.head<3>();
+}
+
 Pose OdometryError::apply(const Pose& truth, double t, Rng& white) const {
   Eigen::Vector4d e = drift(t);
   const OdometryOptions& o = options_;

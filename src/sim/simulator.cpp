@@ -216,8 +216,14 @@ SensorMessage Simulator::emit(Stream s, std::int64_t index, int camera) {
   for (double& time : r.scan.times) time += r.scan.stamp;
   PendingTruth p;
   p.frame.stamp = r.scan.stamp;
-  for (const ActorState& a : world_.actorsAt(timeOf(kLidar, index))) {
-    p.frame.objects.push_back({a.id, a.cls, a.box, a.velocity, false});
+  const double t = timeOf(kLidar, index);
+  const Pose body = world_.robotPose(t);
+  const Eigen::Matrix3d turn =
+      Eigen::AngleAxisd(odometry_error_.drift(t)[3], Eigen::Vector3d::UnitZ()).toRotationMatrix();
+  for (const ActorState& a : world_.actorsAt(t)) {
+    Box3 box = a.box;  // in the odometry's world (odometry_error.hpp)
+    box.center = odometry_error_.toOdometryWorld(box.center, body, t);
+    p.frame.objects.push_back({a.id, a.cls, box, turn * a.velocity, false});
   }
   p.lidar_points = std::move(r.points_per_actor);
   p.depth_index = nearestDepthFrame(timeNs(kLidar, index));

@@ -39,6 +39,11 @@ class OdometryError {
   Pose apply(const Pose& truth, double t, Rng& white) const;
   // The drift alone at time t: x, y, z (m) and yaw (rad).
   Eigen::Vector4d drift(double t) const;
+  // A world point as the drifted odometry's world has it at time t, the body truly at
+  // `body`: the world turned by the yaw drift about the body and shifted by the position
+  // drift. Truth is given in this frame, as a dataset labelled relative to the robot is:
+  // the detector is scored on what it found around the robot, not on the odometry's drift.
+  Eigen::Vector3d toOdometryWorld(const Eigen::Vector3d& point, const Pose& body, double t) const;
 
  private:
   OdometryOptions options_;
