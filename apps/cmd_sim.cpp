@@ -1,6 +1,7 @@
 // `lvdot sim`: a simulated scenario written as a ROS1 bag (the sensors on the default
 // topics, camera_info, odometry, tf_static), with its truth, its 2D person boxes, and the
 // 3D boxes a learned detector would give (det3d.jsonl; det3d_clean.jsonl without noise).
+#include <cmath>
 #include <filesystem>
 #include <fstream>
 #include <iostream>
@@ -26,6 +27,8 @@ struct SimCommandOptions {
   std::string out = "lvdot-sim";
   std::string config;
   double camera_rate = 15.0;  // depth and color frames per second
+  double lidar_rate = 10.0;   // LiDAR scans per second
+  int lidar_points = 0;       // rays per scan; 0: a Mid-360's 200k a second over the rate
   bool compressed = false;    // images as image_transport's compressed topics
 };
 
@@ -57,6 +60,9 @@ int runSim(const SimCommandOptions& o) {
   sim::SimOptions options;  // as `lvdot demo` in the camera and fused modes
   options.duration = o.duration;
   options.depth.rate = options.color.rate = o.camera_rate;
+  options.lidar.rate = o.lidar_rate;
+  options.lidar.points =
+      o.lidar_points > 0 ? o.lidar_points : static_cast<int>(std::lround(200000.0 / o.lidar_rate));
   sim::Simulator simulator(o.scenario, o.seed, config.rig.toRig(), options);
   std::filesystem::create_directories(o.out);
   const std::string det2d_path = o.out + "/det2d.jsonl";
@@ -96,6 +102,13 @@ Command addSimCommand(CLI::App& app) {
   app.add_option("--camera-rate", o->camera_rate, "depth and color frames per second")
       ->capture_default_str()
       ->check(CLI::Range(1.0, 60.0));
+  app.add_option("--lidar-rate", o->lidar_rate, "LiDAR scans per second")
+      ->capture_default_str()
+      ->check(CLI::Range(1.0, 50.0));
+  app.add_option("--lidar-points", o->lidar_points,
+                 "rays per LiDAR scan (0: 200000 / lidar-rate, a Mid-360's points a second)")
+      ->capture_default_str()
+      ->check(CLI::Range(0, 1000000));
   app.add_flag("--compressed", o->compressed,
                "write depth as <depth topic>/compressedDepth (16-bit PNG, lossless after the mm "
                "rounding) and color as <color topic>/compressed (JPEG), as image_transport "
