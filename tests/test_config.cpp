@@ -47,6 +47,54 @@ TEST(Config, RejectsUnknownKeysNamingThem) {
   EXPECT_NE(errorOf("lidarr: {}\n").find("unknown key"), std::string::npos);
 }
 
+// The windows that counted frames are durations in seconds now: each old key is rejected,
+// naming the key that replaced it, and the replacement loads.
+TEST(Config, RejectsFrameCountKeysNamingTheirReplacement) {
+  const struct {
+    const char* yaml;
+    const char* old_key;
+    const char* now;
+    const char* now_yaml;
+  } cases[] = {
+      {"tracker: {max_missed: 8}", "tracker.max_missed", "tracker.max_coast_seconds",
+       "tracker: {max_coast_seconds: 0.85}"},
+      {"tracker: {coast_output_frames: 2}", "tracker.coast_output_frames", "tracker.coast_output_s",
+       "tracker: {coast_output_s: 0.2}"},
+      {"kalman: {velocity_frames: 10}", "kalman.velocity_frames", "kalman.velocity_window_s",
+       "kalman: {velocity_window_s: 1.0}"},
+      {"dynamic: {frame_skip: 5}", "dynamic.frame_skip", "dynamic.reference_age_s",
+       "dynamic: {reference_age_s: 0.5}"},
+      {"dynamic: {reference_scans: 3}", "dynamic.reference_scans", "dynamic.reference_span_s",
+       "dynamic: {reference_span_s: 0.3}"},
+      {"dynamic: {rise_votes: 3}", "dynamic.rise_votes", "dynamic.rise_fraction",
+       "dynamic: {rise_fraction: 0.6}"},
+      {"dynamic: {rise_window: 5}", "dynamic.rise_window", "dynamic.rise_window_s",
+       "dynamic: {rise_window_s: 0.5}"},
+      {"dynamic: {force_frames: 10}", "dynamic.force_frames", "dynamic.force_fraction",
+       "dynamic: {force_fraction: 0.34}"},
+      {"dynamic: {force_window: 30}", "dynamic.force_window", "dynamic.force_window_s",
+       "dynamic: {force_window_s: 3.0}"},
+      {"dynamic: {consistency: 15}", "dynamic.consistency", "dynamic.hold_s",
+       "dynamic: {hold_s: 1.5}"},
+      {"dynamic: {person_votes: 2}", "dynamic.person_votes", "dynamic.person_fraction",
+       "dynamic: {person_fraction: 0.4}"},
+      {"dynamic: {person_window: 5}", "dynamic.person_window", "dynamic.person_window_s",
+       "dynamic: {person_window_s: 0.5}"},
+  };
+  for (const auto& c : cases) {
+    const std::string error = errorOf(c.yaml);
+    EXPECT_EQ(error.substr(0, std::string(c.old_key).size()), c.old_key) << error;
+    EXPECT_NE(error.find(std::string("replaced by ") + c.now), std::string::npos) << error;
+    EXPECT_EQ(errorOf(c.now_yaml), "no error") << c.now_yaml;
+  }
+  const Config c =
+      parseConfig("dynamic: {hold_s: 2.5, person_hold_s: 4}\ntracker: {coast_output_s: 0.3}");
+  EXPECT_DOUBLE_EQ(c.dynamic.hold_s, 2.5);
+  EXPECT_DOUBLE_EQ(c.dynamic.person_hold_s, 4.0);
+  EXPECT_DOUBLE_EQ(c.tracker.coast_output_s, 0.3);
+  EXPECT_NE(errorOf("dynamic: {rise_fraction: 1.5}").find("out of range"), std::string::npos);
+}
+
 TEST(Config, RejectsInvalidValuesNamingTheKey) {
   EXPECT_NE(errorOf("lidar: {max_points: -5}").find("lidar.max_points"), std::string::npos);
   EXPECT_NE(errorOf("lidar: {max_points: 2.5}").find("whole number"), std::string::npos);

@@ -70,11 +70,12 @@ TEST(TrackingTracker, TwoDetectionsNeverShareATrack) {
 }
 
 // A walker at 1 m/s is hidden for 5 frames (0.5 s). It is reported for the first
-// coast_output_frames = 2 of them, close to where it really is (constant velocity: error =
-// velocity error × 0.2 s, < 0.2 m), then kept unreported, and it comes back under the same id.
+// coast_output_s = 0.2 s (2 frames) of them, close to where it really is (constant velocity:
+// error = velocity error × 0.2 s, < 0.2 m), then kept unreported, and it comes back under
+// the same id.
 TEST(TrackingTracker, CoastsThroughOcclusionAndKeepsId) {
   const TrackerConfig cfg;
-  ASSERT_EQ(cfg.coast_output_frames, 2);
+  ASSERT_EQ(cfg.coast_output_s, 0.2);
   Tracker tracker(cfg);
   Rng rng(8);
   const Eigen::Vector3d p0(-2, 3, 0.85), v(1, 0, 0);
@@ -100,7 +101,7 @@ TEST(TrackingTracker, CoastsThroughOcclusionAndKeepsId) {
   }
 }
 
-// Hidden for good: reported while coasting for coast_output_frames = 2 frames, alive but
+// Hidden for good: reported while coasting for coast_output_s = 0.2 s (2 frames), alive but
 // unreported up to max_coast_seconds = 0.85 s (8 frames at 10 Hz), gone on the 9th; a
 // detection at the same place afterwards is a new track.
 TEST(TrackingTracker, DiesAfterMaxCoastSeconds) {
@@ -119,7 +120,7 @@ TEST(TrackingTracker, DiesAfterMaxCoastSeconds) {
   for (int m = 1; m <= max_missed + 1; ++m) {
     Frame f = makeFrame(0.1 * (9 + m), {}, rng);
     const ObstacleFrame out = tracker.update(f.detections, &f.scene);
-    if (m <= cfg.coast_output_frames) {
+    if (m <= 2) {
       ASSERT_EQ(out.obstacles.size(), 1u) << "missed " << m;
       EXPECT_EQ(out.obstacles[0].id, id);
     } else if (m <= max_missed) {

@@ -184,7 +184,9 @@ TEST(RosYoloBag, PersonPhotoBecomesADynamicPersonTrack) {
   // From the frame that can hold the last vote needed on: the person, dynamic, one
   // identity to the end.
   int id = -1;
-  for (std::size_t i = DynamicConfig{}.person_votes - 1; i < run.frames.size(); ++i) {
+  const DynamicConfig dynamic;
+  const int needed = framesNeeded(dynamic.person_fraction, dynamic.person_window_s, 1.0 / kRate);
+  for (std::size_t i = static_cast<std::size_t>(needed - 1); i < run.frames.size(); ++i) {
     const ObstacleFrame& f = run.frames[i];
     expectObject(f, i, scene, w);
     if (f.obstacles.size() != 1) continue;

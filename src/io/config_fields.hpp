@@ -250,8 +250,8 @@ void visitTracker(TrackerConfig& c, V& v) {
   v.field("output_coasting", c.output_coasting, "report tracks while they coast");
   v.field("coast_min_hits", c.coast_min_hits, "detections before a track is reported coasting",
           Range{0, 1000});
-  v.field("coast_output_frames", c.coast_output_frames,
-          "frames in a row a coasting track is reported", Range{0, 1000});
+  v.field("coast_output_s", c.coast_output_s,
+          "s after its last match a coasting track is still reported", kNonNegative);
   v.field("coast_constant_velocity", c.coast_constant_velocity,
           "drop the acceleration while coasting");
   v.field("max_tracks", c.max_tracks, "hard bound on live tracks", Range{1, 100000});
@@ -298,8 +298,8 @@ void visitKalman(KalmanConfig& c, V& v) {
   v.field("r_vel", c.r_vel, "observation noise variance of V_t, (m/s)^2", kPositive);
   v.field("r_acc", c.r_acc, "observation noise variance of A_t, (m/s^2)^2", kPositive);
   v.field("q_dt_ref", c.q_dt_ref, "s, step length Q is given for", kPositive);
-  v.field("velocity_frames", c.velocity_frames, "frames of history for V_t and A_t",
-          Range{1, 1000});
+  v.field("velocity_window_s", c.velocity_window_s, "s of detection history for V_t and A_t",
+          kNonNegative);
   v.field("max_dt", c.max_dt, "s, longer steps are clamped", kPositive);
 }
 
@@ -312,26 +312,30 @@ void visitDynamic(DynamicConfig& c, V& v) {
           "m, a point farther than this from the earlier scene is displaced", kPositive);
   v.field("displaced_ratio", c.displaced_ratio, "fraction of displaced points a candidate needs",
           kUnit);
-  v.field("frame_skip", c.frame_skip, "compare with the scene this many frames earlier",
-          Range{1, 64});
-  v.field("reference_scans", c.reference_scans,
-          "earlier scans merged into the displacement reference", Range{1, 20});
+  v.field("reference_age_s", c.reference_age_s,
+          "s, compare with the newest scene at least this old", kNonNegative);
+  v.field("reference_span_s", c.reference_span_s,
+          "s of scans ending at that one merged into the reference", kNonNegative);
   v.field("visibility_bin_deg", c.visibility_bin_deg,
           "deg, bins of the earlier scan's range image (< 0: no visibility check)");
   v.field("min_hits", c.min_hits, "detections before the speed counts", Range{1, 1000});
-  v.field("rise_votes", c.rise_votes, "dynamic once this many of rise_window were candidates",
-          Range{1, 64});
-  v.field("rise_window", c.rise_window, "frames of the rise vote", Range{1, 64});
-  v.field("force_frames", c.force_frames, "or this many of force_window", Range{1, 64});
-  v.field("force_window", c.force_window, "frames of the force vote", Range{1, 64});
-  v.field("consistency", c.consistency, "frames without candidacy before turning static",
-          Range{1, 100000});
+  v.field("rise_window_s", c.rise_window_s, "s, window of the rise vote", kNonNegative);
+  v.field("rise_fraction", c.rise_fraction,
+          "dynamic once candidates fill this fraction of rise_window_s's frames", kUnit);
+  v.field("force_window_s", c.force_window_s, "s, window of the force vote", kNonNegative);
+  v.field("force_fraction", c.force_fraction, "... or this fraction of force_window_s's frames",
+          kUnit);
+  v.field("hold_s", c.hold_s, "s after its last candidate frame a dynamic track turns static",
+          kNonNegative);
   v.field("hold_on_speed", c.hold_on_speed, "once dynamic, speed alone keeps it a candidate");
   v.field("need_displacement_evidence", c.need_displacement_evidence,
           "no candidate when no point of a detection has a displacement verdict");
   v.field("person_is_dynamic", c.person_is_dynamic, "a 2D-confirmed person is dynamic");
-  v.field("person_votes", c.person_votes, "2D person matches that confirm a person", Range{1, 64});
-  v.field("person_window", c.person_window, "... within this many observed frames", Range{1, 64});
+  v.field("person_window_s", c.person_window_s, "s, window of the 2D person vote", kNonNegative);
+  v.field("person_fraction", c.person_fraction,
+          "a person while 2D person matches fill this fraction of person_window_s's frames", kUnit);
+  v.field("person_hold_s", c.person_hold_s,
+          "s a person stays one after the last match that met the vote", kNonNegative);
 }
 
 template <class V>

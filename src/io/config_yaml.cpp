@@ -53,8 +53,27 @@ std::vector<double> readList(const YAML::Node& n, const std::string& key, std::s
   return out;
 }
 
-// Keys of the one-camera layout, now per camera in rig.cameras.
+// Keys that counted frames, replaced by durations in seconds (the windows are applied to
+// the stamps, so they mean the same at 10, 20 or 30 Hz), and keys of the one-camera
+// layout, now per camera in rig.cameras.
 std::string movedHint(const std::string& key) {
+  static const std::pair<const char*, const char*> kReplaced[] = {
+      {"tracker.max_missed", "tracker.max_coast_seconds"},
+      {"tracker.coast_output_frames", "tracker.coast_output_s"},
+      {"kalman.velocity_frames", "kalman.velocity_window_s"},
+      {"dynamic.frame_skip", "dynamic.reference_age_s"},
+      {"dynamic.reference_scans", "dynamic.reference_span_s"},
+      {"dynamic.rise_votes", "dynamic.rise_fraction"},
+      {"dynamic.rise_window", "dynamic.rise_window_s"},
+      {"dynamic.force_frames", "dynamic.force_fraction"},
+      {"dynamic.force_window", "dynamic.force_window_s"},
+      {"dynamic.consistency", "dynamic.hold_s"},
+      {"dynamic.person_votes", "dynamic.person_fraction"},
+      {"dynamic.person_window", "dynamic.person_window_s"}};
+  for (const auto& [old_key, now] : kReplaced)
+    if (key == old_key)
+      return std::string(" (frames are now seconds: replaced by ") + now +
+             ", see lvdot config --dump)";
   static const std::pair<const char*, const char*> kMoved[] = {
       {"topics.depth", "depth_topic"},
       {"topics.depth_info", "depth_info_topic"},
@@ -234,10 +253,6 @@ void checkRelations(const Config& c) {
     throw ConfigError("udepth.min_depth", "must be less than udepth.max_depth");
   if (c.udepth.blur_columns % 2 == 0) throw ConfigError("udepth.blur_columns", "must be odd");
   if (c.udepth.blur_bins % 2 == 0) throw ConfigError("udepth.blur_bins", "must be odd");
-  if (c.dynamic.person_votes > c.dynamic.person_window)
-    throw ConfigError("dynamic.person_votes", "must not exceed dynamic.person_window");
-  if (c.dynamic.rise_votes > c.dynamic.rise_window)
-    throw ConfigError("dynamic.rise_votes", "must not exceed dynamic.rise_window");
   for (std::size_t i = 0; i < c.rig.cameras.size(); ++i) {
     const CameraConfig& a = c.rig.cameras[i];
     for (std::size_t j = 0; j < i; ++j) {

@@ -1,20 +1,35 @@
 #include "lvdot/tracking/dynamic_classifier.hpp"
 
 #include <algorithm>
-#include <bit>
 #include <cmath>
+#include <limits>
+
+#include "lvdot/tracking/frame_period.hpp"
 
 namespace lvdot {
 
 namespace {
 
-int votesIn(std::uint64_t bits, int window) {
-  if (window <= 0) return 0;
-  const std::uint64_t mask = window >= 64 ? ~std::uint64_t{0} : (std::uint64_t{1} << window) - 1;
-  return std::popcount(bits & mask);
+using Vote = DynamicState::Vote;
+
+// Frames with `field` set among those of the last `window_s` seconds before `stamp`; `slack`
+// (stampSlack) keeps a frame exactly window_s old out at every rate: 5 frames at 10 Hz.
+int countIn(const std::deque<Vote>& votes, double stamp, double window_s, double slack,
+            bool Vote::*field) {
+  int count = 0;
+  for (auto it = votes.rbegin(); it != votes.rend() && stamp - it->stamp < window_s - slack; ++it)
+    count += (*it).*field ? 1 : 0;
+  return count;
 }
 
 }  // namespace
+
+int framesNeeded(double fraction, double window_s, double period) {
+  if (!(period > 0.0)) return std::numeric_limits<int>::max();
+  const double frames = fraction * window_s / period;
+  if (!(frames < 1e6)) return std::numeric_limits<int>::max();
+  return std::max(1, static_cast<int>(std::ceil(frames - 0.25)));
+}
 
 bool isCandidate(double speed, std::optional<double> displaced, int hits,
                  const DynamicConfig& config) {
@@ -23,22 +38,38 @@ bool isCandidate(double speed, std::optional<double> displaced, int hits,
   return !displaced || *displaced >= config.displaced_ratio;
 }
 
-void vote(DynamicState& state, bool candidate, bool person, const DynamicConfig& config) {
-  state.person_matches = (state.person_matches << 1) | (person ? 1u : 0u);
-  state.person =
-      state.person || votesIn(state.person_matches, config.person_window) >= config.person_votes;
-  candidate = candidate || state.person;
-  state.candidates = (state.candidates << 1) | (candidate ? 1u : 0u);
-  state.frames_since_candidate =
-      candidate ? 0 : std::min(state.frames_since_candidate + 1, 1 << 20);
-  if (state.person && config.person_is_dynamic) {
-    state.dynamic = true;
-  } else if (state.dynamic) {
-    state.dynamic = state.frames_since_candidate < config.consistency;
+void vote(DynamicState& state, double stamp, double period, bool candidate, bool person_match,
+          const DynamicConfig& config) {
+  const double slack = stampSlack(period);
+  const double longest =
+      std::max({config.rise_window_s, config.force_window_s, config.person_window_s});
+  auto& votes = state.votes;
+  votes.push_back(Vote{stamp, candidate, person_match});
+  while (!votes.empty() &&
+         (votes.size() > DynamicState::kMaxVotes || stamp - votes.front().stamp >= longest))
+    votes.pop_front();
+
+  // Person: while the matches meet the vote, and person_hold_s after the last that did.
+  if (person_match && countIn(votes, stamp, config.person_window_s, slack, &Vote::person_match) >=
+                          framesNeeded(config.person_fraction, config.person_window_s, period))
+    state.person_until = stamp + config.person_hold_s;
+  state.person = stamp < state.person_until + slack;
+
+  // Motion: rise on the votes, fall hold_s after the last candidate frame.
+  if (candidate) state.last_candidate = stamp;
+  if (state.moving) {
+    state.moving = stamp - state.last_candidate < config.hold_s - slack;
+    // A fall starts the motion vote afresh: the candidates that raised the label, still in
+    // the force window, would raise it again on the next frame (dynamic every other frame).
+    if (!state.moving)
+      for (Vote& v : votes) v.candidate = false;
   } else {
-    state.dynamic = votesIn(state.candidates, config.rise_window) >= config.rise_votes ||
-                    votesIn(state.candidates, config.force_window) >= config.force_frames;
+    state.moving = countIn(votes, stamp, config.rise_window_s, slack, &Vote::candidate) >=
+                       framesNeeded(config.rise_fraction, config.rise_window_s, period) ||
+                   countIn(votes, stamp, config.force_window_s, slack, &Vote::candidate) >=
+                       framesNeeded(config.force_fraction, config.force_window_s, period);
   }
+  state.dynamic = state.moving || (state.person && config.person_is_dynamic);
 }
 
 std::optional<double> displacedFraction(const Cloud& points, const NeighborGrid& past,
@@ -58,41 +89,44 @@ std::optional<double> displacedFraction(const Cloud& points, const NeighborGrid&
   return static_cast<double>(displaced) / total;
 }
 
-// Keeps the clouds of the last frame_skip + reference_scans frames (bounded); the merged
-// reference is rebuilt only when its newest frame changes. Cell = 2 × threshold: a query
-// then looks at 8 cells instead of 27 (neighbor_grid.hpp).
-void SceneHistory::push(long frame, const Cloud& cloud, const Eigen::Vector3d& origin) {
-  const std::size_t capacity = static_cast<std::size_t>(std::max(config_.frame_skip, 1)) +
-                               static_cast<std::size_t>(std::max(config_.reference_scans, 1));
-  Entry entry{frame, {}, origin};
-  if (entries_.size() >= capacity) {
-    entry.cloud = std::move(entries_.front().cloud);  // recycle the oldest storage
+// Keeps the clouds of the last reference_age_s + reference_span_s (and one frame more):
+// older ones can be part of no later reference. The oldest storage is recycled.
+void SceneHistory::push(double stamp, double period, const Cloud& cloud,
+                        const Eigen::Vector3d& origin) {
+  const double keep = config_.reference_age_s + config_.reference_span_s + std::max(period, 0.0);
+  Entry entry{serial_++, stamp, {}, origin};
+  while (!entries_.empty() &&
+         (entries_.size() >= kMaxScenes || stamp - entries_.front().stamp > keep)) {
+    entry.cloud = std::move(entries_.front().cloud);
     entries_.pop_front();
   }
   entry.cloud.assign(cloud.begin(), cloud.end());
   entries_.push_back(std::move(entry));
 }
 
-PastScene SceneHistory::past(long frame) {
-  const long skip = std::max(config_.frame_skip, 1);
+// The merged reference is rebuilt only when its newest entry changes. Cell = 2 × threshold:
+// a query then looks at 8 cells instead of 27 (neighbor_grid.hpp). stampSlack on both
+// windows: at 10 Hz the scene 5 frames back and the 2 before it.
+PastScene SceneHistory::past(double stamp, double period) {
+  const double slack = stampSlack(period);
   auto newest = entries_.rend();
   for (auto it = entries_.rbegin(); it != entries_.rend(); ++it)
-    if (frame - it->frame >= skip) {
+    if (stamp - it->stamp >= config_.reference_age_s - slack) {
       newest = it;
       break;
     }
   if (newest == entries_.rend()) return {};
-  if (newest->frame != reference_frame_) {
+  if (newest->serial != reference_serial_) {
     merged_.clear();
-    int used = 0;
-    for (auto it = newest; it != entries_.rend() && used < std::max(config_.reference_scans, 1);
-         ++it, ++used)
+    for (auto it = newest; it != entries_.rend(); ++it) {
+      if (it != newest && !(newest->stamp - it->stamp < config_.reference_span_s - slack)) break;
       merged_.insert(merged_.end(), it->cloud.begin(), it->cloud.end());
+    }
     reference_.assign(merged_, 2.0 * config_.displacement_threshold);
     // Visibility from the newest reference scan alone: its origin is exact.
     if (config_.visibility_bin_deg > 0.0)
       visibility_.assign(newest->cloud, newest->origin, config_.visibility_bin_deg);
-    reference_frame_ = newest->frame;
+    reference_serial_ = newest->serial;
   }
   return {&reference_, config_.visibility_bin_deg > 0.0 ? &visibility_ : nullptr};
 }

@@ -10,6 +10,10 @@ namespace {
 
 constexpr double kMinSpan = 1e-3;  // s; shorter baselines give no V_t / A_t
 constexpr int kMaxSizeWindow = 64;
+// s; a detection this much older than velocity_window_s is still in it (float stamps:
+// 0.1 * 10 - 0.1 * 0 is not exactly 1.0 in every frame pair).
+constexpr double kStampSlack = 1e-3;
+constexpr std::size_t kMaxHistory = 256;  // bound on the velocity history (1 s at 255 Hz)
 
 }  // namespace
 
@@ -48,20 +52,27 @@ void Track::predict(double dt, bool constant_velocity) {
   ++age_;
 }
 
-// V_t = (P_t - P_{t-k}) / (t - t_{t-k}) over up to velocity_frames detections, which
-// averages out per-frame centre jitter; A_t differences V_t with the velocity observed k
-// frames earlier. Real stamps are used, so coasting gaps and uneven rates are handled.
+// V_t = (P_t - P_ref) / (t - t_ref) with ref the oldest detection of the last
+// velocity_window_s (the newest one when all are older: a track seen again after a gap),
+// which averages out per-frame centre jitter; A_t differences V_t with the oldest velocity
+// observed in that window. Real stamps are used, so coasting gaps and uneven rates are
+// handled.
 KalmanObservation Track::observe(const Measurement& m, double stamp) const {
   KalmanObservation z;
   z.position = m.box.center;
-  const int k = std::min<int>(std::max(kalman_.velocity_frames, 1), history_.size());
-  if (k == 0) return z;
-  const Sample& ref = history_[history_.size() - k];
+  if (history_.empty()) return z;
+  std::size_t first = history_.size() - 1;
+  for (std::size_t i = 0; i < history_.size(); ++i)
+    if (stamp - history_[i].stamp <= kalman_.velocity_window_s + kStampSlack) {
+      first = i;
+      break;
+    }
+  const Sample& ref = history_[first];
   const double span = stamp - ref.stamp;
   if (!(span > kMinSpan)) return z;
   z.velocity = (m.box.center - ref.position) / span;
   z.has_velocity = true;
-  for (std::size_t i = history_.size() - k; i < history_.size(); ++i) {
+  for (std::size_t i = first; i < history_.size(); ++i) {
     const Sample& s = history_[i];
     const double dv = stamp - s.stamp;
     if (!s.has_velocity || !(dv > kMinSpan)) continue;
@@ -76,9 +87,13 @@ void Track::update(const Measurement& m, double stamp) {
   const KalmanObservation z = observe(m, stamp);
   filter_.update(z);
   history_.push_back(Sample{stamp, m.box.center, z.velocity, z.has_velocity});
-  const int keep = std::max(kalman_.velocity_frames, 1);
-  if (static_cast<int>(history_.size()) > keep)
-    history_.erase(history_.begin(), history_.end() - keep);
+  // Detections already older than the window can be no later reference (stamps only grow).
+  std::size_t old = 0;
+  while (old + 1 < history_.size() &&
+         (history_.size() - old > kMaxHistory ||
+          stamp - history_[old].stamp > kalman_.velocity_window_s + kStampSlack))
+    ++old;
+  history_.erase(history_.begin(), history_.begin() + static_cast<std::ptrdiff_t>(old));
   smoothSize(m.box.size);
   num_points_ = m.num_points;
   spread_ = m.spread;

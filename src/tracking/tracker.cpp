@@ -16,8 +16,8 @@ Tracker::Tracker(const TrackerConfig& config, const AssociationConfig& associati
 void Tracker::reset() {
   tracks_.clear();
   scenes_.clear();
+  period_.clear();
   next_id_ = 1;
-  frame_ = 0;
   last_stamp_ = 0.0;
   has_stamp_ = false;
 }
@@ -33,6 +33,7 @@ double Tracker::stepSeconds(double stamp) {
   }
   const double dt = std::max(stamp - last_stamp_, 0.0);
   last_stamp_ = std::max(last_stamp_, stamp);
+  period_.add(dt);
   return dt;
 }
 
@@ -94,11 +95,11 @@ bool Tracker::clearForBirth(const Measurement& m) const {
 
 // Entry needs speed and displaced points; once dynamic, speed alone (hold_on_speed). With no
 // cloud this frame, or a detection without points (boxes-only input), speed alone decides.
-// With clouds but none frame_skip frames old yet (start-up) there is no candidate: better to
+// With clouds but none reference_age_s old yet (start-up) there is no candidate: better to
 // wait for the check than to trust the early, noisy speed; so with points none of which the
 // check could judge (need_displacement_evidence).
 void Tracker::classify(Track& track, const Detection& detection, const Measurement& m,
-                       const PastScene& past, bool have_scene) {
+                       const PastScene& past, bool have_scene, double stamp) {
   const Eigen::Vector3d v = track.velocity();
   const double speed = dynamic_.planar_velocity ? v.head<2>().norm() : v.norm();
   const bool speed_alone = !have_scene || (dynamic_.hold_on_speed && track.dynamic().dynamic);
@@ -112,7 +113,7 @@ void Tracker::classify(Track& track, const Detection& detection, const Measureme
         !displaced && !detection.points.empty() && dynamic_.need_displacement_evidence;
     candidate = !no_verdict && isCandidate(speed, displaced, track.hits(), dynamic_);
   }
-  vote(track.dynamic(), candidate, m.person, dynamic_);
+  vote(track.dynamic(), stamp, period_.seconds(), candidate, m.person, dynamic_);
 }
 
 ObstacleFrame Tracker::update(const DetectionFrame& frame, const Cloud* scene_cloud) {
@@ -130,11 +131,11 @@ ObstacleFrame Tracker::update(const DetectionFrame& frame, const Cloud* scene_cl
   }
 
   const bool have_scene = scene_cloud != nullptr;
-  const PastScene past = have_scene ? scenes_.past(frame_) : PastScene{};
+  const PastScene past = have_scene ? scenes_.past(stamp, period_.seconds()) : PastScene{};
   std::vector<char> track_matched(tracks_.size(), 0), det_matched(meas.size(), 0);
   for (const auto& [ti, dj] : matchInStages(meas, dt, stamp)) {
     tracks_[ti].update(meas[dj], stamp);
-    classify(tracks_[ti], *source[dj], meas[dj], past, have_scene);
+    classify(tracks_[ti], *source[dj], meas[dj], past, have_scene, stamp);
     track_matched[ti] = det_matched[dj] = 1;
   }
 
@@ -156,22 +157,25 @@ ObstacleFrame Tracker::update(const DetectionFrame& frame, const Cloud* scene_cl
         !clearForBirth(meas[j]))
       continue;
     tracks_.emplace_back(next_id_++, meas[j], stamp, kalman_, config_.size_window);
-    classify(tracks_.back(), *source[j], meas[j], past, have_scene);
+    classify(tracks_.back(), *source[j], meas[j], past, have_scene, stamp);
     matched.push_back(1);
   }
 
-  if (have_scene) scenes_.push(frame_, *scene_cloud, frame.origin);
-  ++frame_;
-  return output(frame.stamp, matched);
+  if (have_scene) scenes_.push(stamp, period_.seconds(), *scene_cloud, frame.origin);
+  return output(frame.stamp, stamp, matched);
 }
 
-ObstacleFrame Tracker::output(double stamp, const std::vector<char>& matched) const {
+// `stamp`: the monotonic clock. stampSlack keeps a track unseen for exactly coast_output_s
+// shown at every rate (2 frames at 10 Hz, 4 at 20 Hz).
+ObstacleFrame Tracker::output(double frame_stamp, double stamp,
+                              const std::vector<char>& matched) const {
   ObstacleFrame out;
-  out.stamp = stamp;
+  out.stamp = frame_stamp;
+  const double slack = stampSlack(period_.seconds());
   for (std::size_t i = 0; i < tracks_.size(); ++i) {
     const Track& t = tracks_[i];
     const bool coasting_shown = config_.output_coasting && t.hits() >= config_.coast_min_hits &&
-                                t.missed() <= config_.coast_output_frames;
+                                stamp - t.lastHit() < config_.coast_output_s + slack;
     if ((!matched[i] && !coasting_shown) || t.hits() < config_.confirm_hits ||
         t.meanScore() < config_.min_mean_score)
       continue;

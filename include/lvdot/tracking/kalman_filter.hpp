@@ -17,13 +17,15 @@ struct KalmanConfig {
   // Whole-box centres of matched detections are off by ~0.04 m RMS per axis (simulated
   // presets); 0.01 (σ 0.1 m) leaves room for occlusion outliers. The reference's 0.04
   // (σ 0.2 m) made the track lag a walking person by about a decimetre.
-  double r_pos = 0.01;       // observation noise variance of P_t, m²
-  double r_vel = 0.3;        // observation noise variance of V_t, (m/s)²
-  double r_acc = 0.6;        // observation noise variance of A_t, (m/s²)²
-  double q_dt_ref = 0.1;     // s; Q is given per step of this length and scaled by Δt / q_dt_ref,
-                             // so that the filter behaves the same at any frame rate
-  int velocity_frames = 10;  // V_t and A_t from up to this many frames of detection history
-  double max_dt = 1.0;       // s; longer steps (bag gaps) are clamped to this
+  double r_pos = 0.01;    // observation noise variance of P_t, m²
+  double r_vel = 0.3;     // observation noise variance of V_t, (m/s)²
+  double r_acc = 0.6;     // observation noise variance of A_t, (m/s²)²
+  double q_dt_ref = 0.1;  // s; Q is given per step of this length and scaled by Δt / q_dt_ref,
+                          // so that the filter behaves the same at any frame rate
+  // V_t and A_t from the detections of up to this long before (10 frames at 10 Hz): the
+  // same baseline, and so the same noise on V_t, at any rate.
+  double velocity_window_s = 1.0;
+  double max_dt = 1.0;  // s; longer steps (bag gaps) are clamped to this
 };
 
 // Which parts of [P_t, V_t, A_t] an observation carries (early in a track's life there is

@@ -67,7 +67,7 @@ class Track {
   int id_;
   KalmanConfig kalman_;
   KalmanFilter filter_;
-  std::vector<Sample> history_;         // newest last, at most velocity_frames entries
+  std::vector<Sample> history_;         // newest last, those of the last velocity_window_s
   std::vector<Eigen::Vector3d> sizes_;  // newest last, at most size_window entries
   int size_window_;
   Eigen::Vector3d size_;

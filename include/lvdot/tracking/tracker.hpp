@@ -12,6 +12,7 @@
 #include "lvdot/core/types.hpp"
 #include "lvdot/tracking/association.hpp"
 #include "lvdot/tracking/dynamic_classifier.hpp"
+#include "lvdot/tracking/frame_period.hpp"
 #include "lvdot/tracking/kalman_filter.hpp"
 #include "lvdot/tracking/track.hpp"
 
@@ -27,11 +28,12 @@ struct TrackerConfig {
   // does not linger in the output while it coasts.
   bool output_coasting = true;
   int coast_min_hits = 3;
-  // ... and for at most this many frames in a row. A box extrapolated longer is mostly off
-  // the person (measured on the simulated presets: beyond 2 frames the reported coasting
-  // boxes are false positives at IoU 0.5 more often than not); the track itself lives on
-  // for max_coast_seconds, so a person seen again keeps their identity.
-  int coast_output_frames = 2;
+  // ... and for at most this long after its last match (2 frames at 10 Hz). A box
+  // extrapolated longer is mostly off the person (measured on the simulated presets at
+  // 10 Hz: beyond 0.2 s the reported coasting boxes are false positives at IoU 0.5 more
+  // often than not); the track itself lives on for max_coast_seconds, so a person seen
+  // again keeps their identity.
+  double coast_output_s = 0.2;
   // Drop the acceleration while coasting: a noisy acceleration extrapolated for 0.8 s
   // drifts far (1 m/s² gives 0.32 m).
   bool coast_constant_velocity = true;
@@ -75,8 +77,8 @@ class Tracker {
                                                  double stamp) const;
   bool clearForBirth(const Measurement& m) const;
   void classify(Track& track, const Detection& detection, const Measurement& m,
-                const PastScene& past, bool have_scene);
-  ObstacleFrame output(double stamp, const std::vector<char>& matched) const;
+                const PastScene& past, bool have_scene, double stamp);
+  ObstacleFrame output(double frame_stamp, double stamp, const std::vector<char>& matched) const;
 
   TrackerConfig config_;
   AssociationConfig association_;
@@ -84,8 +86,8 @@ class Tracker {
   DynamicConfig dynamic_;
   std::vector<Track> tracks_;
   SceneHistory scenes_;
+  FramePeriod period_;
   int next_id_ = 1;
-  long frame_ = 0;
   double last_stamp_ = 0.0;
   bool has_stamp_ = false;
 };
