@@ -244,14 +244,14 @@ TEST(TrackingDynamicVote, RiseHoldAndFall) {
   EXPECT_FALSE(v.s.person);
 }
 
-// 10 candidate frames in a row (1 s), then none: dynamic from the 3rd, static 1.5 s after
-// the last, and static for good after that, though the 10 candidates stay 10 of the 30
-// frames of the force window for another 1.5 s.
-TEST(TrackingDynamicVote, NoRiseAgainAfterTheFall) {
+// 10 candidate frames in a row (1 s), then none: dynamic from the 3rd, held while the 10
+// candidates are 10 of the 30 frames of the force window (to frame 29; hold_s alone would
+// end at frame 23), then static for good — one fall, no label every other frame.
+TEST(TrackingDynamicVote, OneFallNoFlicker) {
   TenHertz v;
   for (int f = 0; f < 60; ++f) {
     v(f < 10, false);
-    EXPECT_EQ(v.s.dynamic, f >= 2 && f < 9 + 15) << f;
+    EXPECT_EQ(v.s.dynamic, f >= 2 && f < 30) << f;
   }
 }
 
@@ -300,11 +300,12 @@ TEST(TrackingDynamicVote, PersonMatchesTooFarApartDoNotConfirm) {
 
 // The same candidacy and 2D matches in time — moving during [1.0, 2.0) s, matched by
 // person boxes during [4.0, 4.3) s — sampled at 10, 20 and 30 Hz. At 10 Hz, by hand:
-// dynamic at 1.2 (3 candidates), static at 3.4 (1.5 s after 1.9), a person from 4.1 (2
-// matches) to 6.2 (2 s after 4.2). A frame speaks for the interval since the one before
-// it, so a 10 Hz frame claims 0.1 s where a 30 Hz one claims 0.033: at the faster rates
-// every change comes up to one 10 Hz frame later, never earlier and never more. Frame
-// counts (3 of 5, 15 frames, 2 of 5) would rise at 30 Hz after 0.067 s and fall after 0.5.
+// dynamic at 1.2 (3 candidates), static at 4.0 (the force vote, 10 candidates in the 30
+// frames of 3 s, holds to 3.9), a person from 4.1 (2 matches) to 6.2 (2 s after 4.2). A
+// frame speaks for the interval since the one before it, so a 10 Hz frame claims 0.1 s
+// where a 30 Hz one claims 0.033: at the faster rates every change comes up to one 10 Hz
+// frame later, never earlier and never more. Frame counts (3 of 5, 15 frames, 2 of 5)
+// would rise at 30 Hz after 0.067 s and fall after 0.5 s.
 TEST(TrackingDynamicVote, SameLabelsInTimeAt10And20And30Hz) {
   struct Change {
     double dynamic_on = -1, dynamic_off = -1, person_on = -1, person_off = -1;
@@ -332,7 +333,7 @@ TEST(TrackingDynamicVote, SameLabelsInTimeAt10And20And30Hz) {
   std::vector<bool> ten, twenty, thirty;
   const Change c10 = run(10, &ten);
   EXPECT_NEAR(c10.dynamic_on, 1.2, 1e-9);
-  EXPECT_NEAR(c10.dynamic_off, 3.4, 1e-9);
+  EXPECT_NEAR(c10.dynamic_off, 4.0, 1e-9);
   EXPECT_NEAR(c10.person_on, 4.1, 1e-9);
   EXPECT_NEAR(c10.person_off, 6.3, 1e-9);  // still a person at 6.2
   for (auto [rate, tenths] : {std::pair{20, &twenty}, std::pair{30, &thirty}}) {

@@ -55,20 +55,16 @@ void vote(DynamicState& state, double stamp, double period, bool candidate, bool
     state.person_until = stamp + config.person_hold_s;
   state.person = stamp < state.person_until + slack;
 
-  // Motion: rise on the votes, fall hold_s after the last candidate frame.
+  // Motion: dynamic while either vote holds, and hold_s after the last candidate frame.
+  // Falling on the hold alone while the force vote still holds raised the label again on
+  // the next frame (dynamic every other frame until the candidates left the force window).
   if (candidate) state.last_candidate = stamp;
-  if (state.moving) {
-    state.moving = stamp - state.last_candidate < config.hold_s - slack;
-    // A fall starts the motion vote afresh: the candidates that raised the label, still in
-    // the force window, would raise it again on the next frame (dynamic every other frame).
-    if (!state.moving)
-      for (Vote& v : votes) v.candidate = false;
-  } else {
-    state.moving = countIn(votes, stamp, config.rise_window_s, slack, &Vote::candidate) >=
-                       framesNeeded(config.rise_fraction, config.rise_window_s, period) ||
-                   countIn(votes, stamp, config.force_window_s, slack, &Vote::candidate) >=
-                       framesNeeded(config.force_fraction, config.force_window_s, period);
-  }
+  const bool held = state.moving && stamp - state.last_candidate < config.hold_s - slack;
+  state.moving = held ||
+                 countIn(votes, stamp, config.rise_window_s, slack, &Vote::candidate) >=
+                     framesNeeded(config.rise_fraction, config.rise_window_s, period) ||
+                 countIn(votes, stamp, config.force_window_s, slack, &Vote::candidate) >=
+                     framesNeeded(config.force_fraction, config.force_window_s, period);
   state.dynamic = state.moving || (state.person && config.person_is_dynamic);
 }
 

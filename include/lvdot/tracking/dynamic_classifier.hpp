@@ -53,8 +53,9 @@ struct DynamicConfig {
   double force_window_s = 3.0;
   double force_fraction = 1.0 / 3.0;
   // Hold: a dynamic track turns static only once its last candidate frame is this old (the
-  // reference's consistency of 15 frames at 10 Hz), so a walker who slows down for a
-  // moment keeps the label.
+  // reference's consistency of 15 frames at 10 Hz) and neither vote holds, so a walker who
+  // slows down for a moment keeps the label, and the label falls once, not every other
+  // frame while the force vote still holds.
   double hold_s = 1.5;
   // Once dynamic, speed alone keeps a track a candidate. The displacement check exists to
   // reject the apparent motion of static things at entry; but a person crossing the view
