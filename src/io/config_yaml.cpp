@@ -88,10 +88,10 @@ std::string movedHint(const std::string& key) {
   for (const auto& [old_key, now] : kMoved)
     if (key == old_key) return std::string(" (now per camera: rig.cameras[i].") + now + ")";
   // Keys whose meaning another key took over.
-  static const std::pair<const char*, const char*> kReplaced[] = {
+  static const std::pair<const char*, const char*> kSuperseded[] = {
       {"pipeline.sync_window",
        "pipeline.max_wait: frames wait for each stream's stamps to pass, at most max_wait"}};
-  for (const auto& [old_key, now] : kReplaced)
+  for (const auto& [old_key, now] : kSuperseded)
     if (key == old_key) return std::string(" (replaced by ") + now + ")";
   return "";
 }
