@@ -21,6 +21,14 @@ SimOptions shortRun(double seconds) {
   return o;
 }
 
+// Truth in the true world: the odometry does not drift (truth is in the drifting
+// odometry's world otherwise).
+SimOptions trueWorldRun(double seconds) {
+  SimOptions o = shortRun(seconds);
+  o.odometry.position_walk = o.odometry.yaw_walk = 0.0;
+  return o;
+}
+
 // FNV-1a over raw bytes: a stream fingerprint.
 void hashBytes(std::uint64_t& h, const void* data, std::size_t n) {
   const auto* p = static_cast<const unsigned char*>(data);
@@ -202,7 +210,7 @@ TEST(SimSimulator, TruthArrivesIncrementally) {
 TEST(SimSimulator, TruthBoxesAreWholeObjectsOnTheFloor) {
   int carts = 0;
   for (const std::uint64_t seed : {1, 2, 7, 10}) {  // office seeds 7 and 10 have a cart
-    Simulator sim("office", seed, defaultRig(), shortRun(1.0));
+    Simulator sim("office", seed, defaultRig(), trueWorldRun(1.0));
     while (sim.next()) {
     }
     std::set<int> ids;
@@ -240,7 +248,7 @@ TEST(SimSimulator, PersonHiddenBehindPillarIsNotObservable) {
   w.cylinders.push_back({"pillar", Cylinder{Eigen::Vector2d(2.5, 0.0), 0.4, 0.0, 2.8}});
   w.people.push_back(standing(1, 4.0, 0.0));  // hidden: 3.2° half-width behind 9.2°
   w.people.push_back(standing(2, 3.0, 2.0));  // in plain view
-  Simulator sim(w, defaultRig(), shortRun(0.5));
+  Simulator sim(w, defaultRig(), trueWorldRun(0.5));
   while (sim.next()) {
   }
   ASSERT_EQ(sim.truth().size(), 5u);
@@ -254,6 +262,25 @@ TEST(SimSimulator, PersonHiddenBehindPillarIsNotObservable) {
   EXPECT_EQ(sim.lidarScan(0).points_per_actor[0], 0);
   EXPECT_EQ(sim.depthFrame(0).pixels_per_actor[0], 0);
   EXPECT_GT(sim.lidarScan(0).points_per_actor[1], 50);
+}
+
+TEST(SimSimulator, TruthMovesWithTheOdometrysDrift) {
+  Simulator drifting("office", 1, defaultRig(), shortRun(10.0));
+  Simulator exact("office", 1, defaultRig(), trueWorldRun(10.0));
+  while (drifting.next()) {
+  }
+  while (exact.next()) {
+  }
+  ASSERT_EQ(drifting.truth().size(), exact.truth().size());
+  const auto offset = [&](std::size_t frame) {
+    return (drifting.truth()[frame].objects[0].box.center -
+            exact.truth()[frame].objects[0].box.center)
+        .norm();
+  };
+  EXPECT_LT(offset(0), 1e-3);  // no drift yet
+  const double last = offset(drifting.truth().size() - 1);
+  EXPECT_GT(last, 1e-3);  // a 1 cm/sqrt(s) walk after 10 s
+  EXPECT_LT(last, 0.2);
 }
 
 TEST(SimSimulator, ObservableByDepthAloneCounts) {
