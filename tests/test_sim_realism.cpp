@@ -10,31 +10,13 @@
 
 #include "lvdot/sim/silhouette.hpp"
 #include "lvdot/sim/simulator.hpp"
+#include "sim_fixtures.hpp"
 
 using namespace lvdot;
 using namespace lvdot::sim;
+using namespace lvdot::sim::test;
 
 namespace {
-
-// A room around a fixed robot at (0, 0, 1) facing +x; `front` is the wall ahead.
-World bareWorld(double front = 8.0) {
-  World w;
-  w.room.min = Eigen::Vector2d(-5, -4);
-  w.room.max = Eigen::Vector2d(front, 4);
-  w.room.height = 2.8;
-  w.robot.home = Eigen::Vector3d(0, 0, 1.0);
-  w.robot.drift = w.robot.yaw_drift = w.robot.tilt = w.robot.jitter = 0.0;
-  return w;
-}
-
-Person standing(int id, double x, double y) {
-  Person p;
-  p.id = id;
-  p.radius = 0.25;
-  p.height = 1.8;
-  p.path = Trajectory(Eigen::Vector2d(x, y), Eigen::Vector2d::UnitX());
-  return p;
-}
 
 // Honest boxes without chance: every visible person found, no jitter, no false positives,
 // exact extrinsics (the geometry below is the reported rig's).
@@ -59,7 +41,7 @@ Box2 wholeBox(const Simulator& sim, int actor) {
 }  // namespace
 
 TEST(SimRealism, AnUnhiddenPersonGetsItsSilhouetteInsideTheWholeBox) {
-  World w = bareWorld();
+  World w = bareWorld(8.0);
   w.people.push_back(standing(1, 3.0, 0.3));
   Simulator sim(w, defaultRig(), certain());
   const Box2 whole = wholeBox(sim, 0);
@@ -77,7 +59,7 @@ TEST(SimRealism, AnUnhiddenPersonGetsItsSilhouetteInsideTheWholeBox) {
 
 TEST(SimRealism, AnOccludedPersonIsBoxedWhereItShows) {
   // A 1 m high box hides the legs of a person 4 m ahead; another person hides a side.
-  World w = bareWorld();
+  World w = bareWorld(8.0);
   w.boxes.push_back({"box", Box3{Eigen::Vector3d(2.0, 0.0, 0.5), Eigen::Vector3d(0.4, 1.2, 1.0)}});
   w.people.push_back(standing(1, 4.0, 0.0));
   Simulator sim(w, defaultRig(), certain());
@@ -95,7 +77,7 @@ TEST(SimRealism, AnOccludedPersonIsBoxedWhereItShows) {
   ASSERT_EQ(o.boxes.size(), 1u);
   EXPECT_NEAR(o.boxes[0].box.y2, whole.y2, 1e-9);
 
-  World pair = bareWorld();
+  World pair = bareWorld(8.0);
   pair.people.push_back(standing(1, 2.5, 0.25));  // in front, a little to the left
   pair.people.push_back(standing(2, 4.0, 0.0));
   Simulator sim_pair(pair, defaultRig(), certain());
@@ -111,10 +93,10 @@ TEST(SimRealism, AnOccludedPersonIsBoxedWhereItShows) {
 
 TEST(SimRealism, APersonAtTheImageEdgeIsCutThere) {
   // 3 m ahead, far to the left: about half of the person is outside the 55° image.
-  World edge = bareWorld();
+  World edge = bareWorld(8.0);
   const double half_fov = std::atan(320.0 / 615.0);
   edge.people.push_back(standing(1, 3.0, 2.9 * std::tan(half_fov) + 0.1));
-  World centre = bareWorld();
+  World centre = bareWorld(8.0);
   centre.people.push_back(standing(1, std::hypot(3.0, 2.9 * std::tan(half_fov) + 0.1), 0.0));
   const Detections2D e = Simulator(edge, defaultRig(), certain()).detections(0);
   const Detections2D c = Simulator(centre, defaultRig(), certain()).detections(0);
@@ -154,7 +136,7 @@ TEST(SimRealism, MissesRiseWithOcclusion) {
   o.calibration = {0.0, 0.0};
   o.color.false_positive_rate = 0.0;
   o.duration = 40.0;
-  World clear = bareWorld();
+  World clear = bareWorld(8.0);
   clear.people.push_back(standing(1, 4.0, 0.0));
   World hidden = clear;  // a shelf hides the person's left 60 % or so
   hidden.boxes.push_back(
@@ -171,7 +153,7 @@ TEST(SimRealism, MissesRiseWithOcclusion) {
 }
 
 TEST(SimRealism, PillarsDrawFalsePositivesAtTheConfiguredRate) {
-  World w = bareWorld();
+  World w = bareWorld(8.0);
   w.cylinders.push_back({"pillar", Cylinder{Eigen::Vector2d(4.0, 0.8), 0.25, 0.0, 2.8}});
   SimOptions o;
   o.duration = 200.0;
@@ -303,7 +285,7 @@ TEST(SimRealism, TheRigRenderedIsOffTheRigReportedByTheCalibrationError) {
 }
 
 TEST(SimRealism, FlyingPixelsLieBetweenTheSidesOfAnEdgeAndNowhereElse) {
-  World w = bareWorld();
+  World w = bareWorld(8.0);
   w.people.push_back(standing(1, 3.0, 0.0));
   SimOptions o = SimOptions::oracle();  // exact geometry, no noise, no holes
   o.depth.noise_coeff = o.depth.hole_rate = o.depth.edge_hole_prob = 0.0;

@@ -8,33 +8,15 @@
 
 #include "lvdot/sim/depth_noise.hpp"
 #include "lvdot/sim/simulator.hpp"
+#include "sim_fixtures.hpp"
 
 using namespace lvdot;
 using namespace lvdot::sim;
+using namespace lvdot::sim::test;
 
 namespace {
 
 constexpr double kDeg = std::numbers::pi / 180.0;
-
-// A room around a fixed robot at (0, 0, 1) facing +x; `front` is the wall ahead.
-World bareWorld(double front = 5.0) {
-  World w;
-  w.room.min = Eigen::Vector2d(-5, -4);
-  w.room.max = Eigen::Vector2d(front, 4);
-  w.room.height = 2.8;
-  w.robot.home = Eigen::Vector3d(0, 0, 1.0);
-  w.robot.drift = w.robot.yaw_drift = w.robot.tilt = w.robot.jitter = 0.0;
-  return w;
-}
-
-Person standing(int id, double x, double y, double radius = 0.25, double height = 1.8) {
-  Person p;
-  p.id = id;
-  p.radius = radius;
-  p.height = height;
-  p.path = Trajectory(Eigen::Vector2d(x, y), Eigen::Vector2d::UnitX());
-  return p;
-}
 
 // No random misses or false positives: deterministic expectations. The oracle sensors
 // (exact extrinsics, the whole-box detector) that the geometry below is written for.
@@ -76,7 +58,7 @@ TEST(SimLidar, PointsStayInTheElevationBandAndNumberAbout20000) {
 
 // Range residuals against exact ray casts: zero mean, sigma 0.02 m; dropouts about 3 %.
 TEST(SimLidar, RangeNoiseAndDropoutsMatchTheOptions) {
-  World w = bareWorld();
+  World w = bareWorld(5.0);
   w.people.push_back(standing(1, 2.0, 1.0));
   Simulator sim(w, defaultRig(), quiet());
   const Pose pose = w.robotPose(0.0) * sim.rig().body_to_lidar;
@@ -122,7 +104,7 @@ TEST(SimLidar, PatternDoesNotRepeatAcrossScans) {
 // y = ±4 and the ceiling at z = 2.8 − 1.1; the floor lies beyond the −7° edge's reach
 // (1.1 m / tan 7° = 9 m), so it is never hit in this room.
 TEST(SimLidar, EveryReturnLiesOnARoomSurfaceInTheLidarFrame) {
-  World w = bareWorld();
+  World w = bareWorld(5.0);
   Simulator sim(w, defaultRig(), quiet());
   int ceiling = 0;
   const LidarScan scan = sim.lidarScan(0).scan;

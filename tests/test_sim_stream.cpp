@@ -9,9 +9,11 @@
 #include <stdexcept>
 
 #include "lvdot/sim/simulator.hpp"
+#include "sim_fixtures.hpp"
 
 using namespace lvdot;
 using namespace lvdot::sim;
+using namespace lvdot::sim::test;
 
 namespace {
 
@@ -60,26 +62,6 @@ Fingerprint run(const std::string& scenario, std::uint64_t seed, double seconds)
     }
   }
   return f;
-}
-
-// Room with a fixed hovering robot at (0, 0, 1) facing +x, nothing else.
-World bareWorld() {
-  World w;
-  w.room.min = Eigen::Vector2d(-5, -4);
-  w.room.max = Eigen::Vector2d(5, 4);
-  w.room.height = 2.8;
-  w.robot.home = Eigen::Vector3d(0, 0, 1.0);
-  w.robot.drift = w.robot.yaw_drift = w.robot.tilt = w.robot.jitter = 0.0;
-  return w;
-}
-
-Person standing(int id, double x, double y) {
-  Person p;
-  p.id = id;
-  p.radius = 0.25;
-  p.height = 1.8;
-  p.path = Trajectory(Eigen::Vector2d(x, y), Eigen::Vector2d::UnitX());
-  return p;
 }
 
 }  // namespace
@@ -244,7 +226,7 @@ TEST(SimSimulator, TruthBoxesAreWholeObjectsOnTheFloor) {
 
 // A person right behind a floor-to-ceiling pillar gets no LiDAR return and no depth pixel.
 TEST(SimSimulator, PersonHiddenBehindPillarIsNotObservable) {
-  World w = bareWorld();
+  World w = bareWorld(5.0);
   w.cylinders.push_back({"pillar", Cylinder{Eigen::Vector2d(2.5, 0.0), 0.4, 0.0, 2.8}});
   w.people.push_back(standing(1, 4.0, 0.0));  // hidden: 3.2° half-width behind 9.2°
   w.people.push_back(standing(2, 3.0, 2.0));  // in plain view
@@ -285,7 +267,7 @@ TEST(SimSimulator, TruthMovesWithTheOdometrysDrift) {
 
 TEST(SimSimulator, ObservableByDepthAloneCounts) {
   // LiDAR thresholds out of reach: observability then rests on the depth pixels.
-  World w = bareWorld();
+  World w = bareWorld(5.0);
   w.people.push_back(standing(1, 3.0, 0.0));   // in front of the camera
   w.people.push_back(standing(2, -3.0, 0.0));  // behind it: LiDAR only
   SimOptions o = shortRun(0.3);
