@@ -1,9 +1,12 @@
 // `lvdot eval`: score tracks.jsonl against truth.json (docs/formats.md §6).
+#include <algorithm>
 #include <iostream>
 #include <memory>
+#include <nlohmann/json.hpp>
 
 #include "commands.hpp"
 #include "lvdot/eval/metrics.hpp"
+#include "lvdot/eval/prediction_error.hpp"
 #include "lvdot/eval/report.hpp"
 #include "lvdot/io/tracks_jsonl.hpp"
 #include "lvdot/io/truth_json.hpp"
@@ -31,10 +34,23 @@ int runEval(const EvalArgs& a) {
   options.max_stamp_gap = a.max_gap;
   options.all_obstacles = a.all_obstacles;
   const EvalResult result = evaluate(truth.frames, tracks, options);
-  if (a.json)
-    std::cout << toJson(result).dump(2) << "\n";
-  else
+  const bool paths = std::any_of(tracks.begin(), tracks.end(), [](const ObstacleFrame& f) {
+    return std::any_of(f.obstacles.begin(), f.obstacles.end(),
+                       [](const Obstacle& o) { return !o.prediction.empty(); });
+  });
+  PredictionErrorOptions path_options;
+  path_options.max_stamp_gap = a.max_gap;
+  path_options.all_obstacles = a.all_obstacles;
+  const auto path_errors =
+      paths ? predictionError(truth.frames, tracks, path_options) : std::vector<HorizonError>{};
+  if (a.json) {
+    nlohmann::json j = toJson(result);
+    if (paths) j["prediction"] = toJson(path_errors);
+    std::cout << j.dump(2) << "\n";
+  } else {
     std::cout << formatTable(result);
+    if (paths) std::cout << formatPredictionTable(path_errors);
+  }
   return 0;
 }
 

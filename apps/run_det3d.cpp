@@ -133,6 +133,7 @@ int runDet3d(const RunOptions& o) {
     }
     obstacles.stamp = frame.stamp;
     obstacles.frame_id = config.pipeline.world_frame;
+    addPredictions(obstacles, config.prediction, config.kalman);
     tracks.write(obstacles);
     ++out;
   }

@@ -14,6 +14,7 @@
 #include "lvdot/detection/whole_box.hpp"
 #include "lvdot/fusion/fusion.hpp"
 #include "lvdot/lidar/lidar_detector.hpp"
+#include "lvdot/tracking/path_prediction.hpp"
 #include "lvdot/tracking/tracker.hpp"
 
 namespace lvdot {
@@ -107,6 +108,7 @@ struct Config {
   AssociationConfig association;
   KalmanConfig kalman;
   DynamicConfig dynamic;
+  PredictionConfig prediction;
 };
 
 }  // namespace lvdot

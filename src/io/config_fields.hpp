@@ -263,6 +263,8 @@ void visitTracker(TrackerConfig& c, V& v) {
           "a track is reported while its detections' mean score is at least this", kUnit);
   v.field("birth_clearance", c.birth_clearance,
           "m, no track is born this close to a live track's prediction", kNonNegative);
+  v.field("path_window_s", c.path_window_s,
+          "s of a track's positions whose slope starts its predicted path", kPositive);
 }
 
 template <class V>
@@ -339,6 +341,20 @@ void visitDynamic(DynamicConfig& c, V& v) {
 }
 
 template <class V>
+void visitPrediction(PredictionConfig& c, V& v) {
+  v.field("horizon_s", c.horizon_s, "s of predicted path ahead of each frame; 0 = none",
+          kNonNegative);
+  v.field("step_s", c.step_s, "s between predicted points", kPositive);
+  v.field("accel_time_s", c.accel_time_s,
+          "s, time constant of the acceleration's decay along the path; 0 = constant velocity",
+          kNonNegative);
+  v.field("velocity_time_s", c.velocity_time_s,
+          "s, time constant of the velocity's decay along the path; 0 = none", kNonNegative);
+  v.field("max_accel", c.max_accel, "m/s^2, planar acceleration bound of the path", kNonNegative);
+  v.field("max_speed", c.max_speed, "m/s, planar speed bound of the path", kNonNegative);
+}
+
+template <class V>
 void visitConfig(Config& c, V& v) {
   v.section("topics", [&] { visitTopics(c.topics, v); });
   v.section("rig", [&] { visitRig(c.rig, v); });
@@ -354,6 +370,7 @@ void visitConfig(Config& c, V& v) {
   v.section("association", [&] { visitAssociation(c.association, v); });
   v.section("kalman", [&] { visitKalman(c.kalman, v); });
   v.section("dynamic", [&] { visitDynamic(c.dynamic, v); });
+  v.section("prediction", [&] { visitPrediction(c.prediction, v); });
 }
 
 }  // namespace lvdot::config_detail

@@ -95,15 +95,71 @@ json toJson(const Eigen::Vector3d& v) {
   return json::array({v.x(), v.y(), v.z()});
 }
 
+// Predicted paths are estimates: 0.1 mm and 0.01 mm² are finer than their error by far,
+// and keep each point a few dozen bytes.
+double rounded(double v, double unit) {
+  return std::isfinite(v) ? std::round(v / unit) * unit : v;
+}
+
+json pathJson(const std::vector<PathPoint>& path) {
+  json out = json::array();
+  for (const PathPoint& p : path) {
+    json center = json::array();
+    for (int i = 0; i < 3; ++i) center.push_back(rounded(p.center[i], 1e-4));
+    const json cov =
+        json::array({json::array({rounded(p.cov(0, 0), 1e-8), rounded(p.cov(0, 1), 1e-8)}),
+                     json::array({rounded(p.cov(1, 0), 1e-8), rounded(p.cov(1, 1), 1e-8)})});
+    out.push_back(json{{"t", p.t}, {"center", center}, {"cov", cov}});
+  }
+  return out;
+}
+
 json obstacleJson(const Obstacle& o) {
-  return json{{"id", o.id},
-              {"center", toJson(o.box.center)},
-              {"size", toJson(o.box.size)},
-              {"velocity", toJson(o.velocity)},
-              {"acceleration", toJson(o.acceleration)},
-              {"dynamic", o.dynamic},
-              {"person", o.person},
-              {"age", o.age}};
+  json j{{"id", o.id},
+         {"center", toJson(o.box.center)},
+         {"size", toJson(o.box.size)},
+         {"velocity", toJson(o.velocity)},
+         {"acceleration", toJson(o.acceleration)},
+         {"dynamic", o.dynamic},
+         {"person", o.person},
+         {"age", o.age}};
+  if (!o.prediction.empty()) j["prediction"] = pathJson(o.prediction);
+  return j;
+}
+
+Eigen::Matrix2d matrix2(const json& j, const char* key) {
+  const json& m = jf::require(j, key);
+  const auto bad = [&] {
+    return std::runtime_error(std::string("\"") + key + "\" must be 2x2 numbers");
+  };
+  if (!m.is_array() || m.size() != 2) throw bad();
+  Eigen::Matrix2d out;
+  for (std::size_t r = 0; r < 2; ++r) {
+    if (!m[r].is_array() || m[r].size() != 2) throw bad();
+    for (std::size_t c = 0; c < 2; ++c) {
+      if (!m[r][c].is_number()) throw bad();
+      out(static_cast<int>(r), static_cast<int>(c)) = m[r][c].get<double>();
+    }
+  }
+  return out;
+}
+
+std::vector<PathPoint> parsePath(const json& j) {
+  std::vector<PathPoint> path;
+  if (!j.contains("prediction")) return path;
+  const json& points = jf::array(j, "prediction");
+  for (std::size_t i = 0; i < points.size(); ++i) {
+    try {
+      PathPoint p;
+      p.t = jf::number(points[i], "t");
+      p.center = jf::vec3(points[i], "center");
+      p.cov = matrix2(points[i], "cov");
+      path.push_back(p);
+    } catch (const std::exception& e) {
+      throw std::runtime_error("prediction[" + std::to_string(i) + "]: " + e.what());
+    }
+  }
+  return path;
 }
 
 Obstacle parseObstacle(const json& j) {
@@ -116,6 +172,7 @@ Obstacle parseObstacle(const json& j) {
   o.acceleration = jf::vec3Or(j, "acceleration", Eigen::Vector3d::Zero());
   o.person = jf::booleanOr(j, "person", false);
   o.age = jf::integerOr(j, "age", 0);
+  o.prediction = parsePath(j);
   return o;
 }
 

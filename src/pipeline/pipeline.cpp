@@ -6,6 +6,7 @@
 
 #include "lvdot/depth/depth_image.hpp"
 #include "lvdot/tracking/extrapolate.hpp"
+#include "lvdot/tracking/path_prediction.hpp"
 
 namespace lvdot {
 
@@ -104,10 +105,13 @@ std::optional<ObstacleFrame> Pipeline::step(SyncFrame frame) {
     if (!have_output_ || frame.stamp <= last_output_.stamp) return std::nullopt;
     ++counters_.frames_out;
     ++counters_.frames_extrapolated;
-    return extrapolate(last_output_, frame.stamp);
+    ObstacleFrame out = extrapolate(last_output_, frame.stamp);
+    addPredictions(out, config_.prediction, config_.kalman);
+    return out;
   }
   const auto t0 = std::chrono::steady_clock::now();
   ObstacleFrame out = tick(frame);
+  addPredictions(out, config_.prediction, config_.kalman);
   timings_.add(
       "frame",
       std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - t0).count());

@@ -32,10 +32,11 @@ bool trackable(const Measurement& m) {
 }
 
 Track::Track(int id, const Measurement& m, double stamp, const KalmanConfig& kalman,
-             int size_window)
+             int size_window, double path_window_s)
     : id_(id),
       kalman_(kalman),
       filter_(kalman, m.box.center),
+      path_window_s_(path_window_s),
       size_window_(std::clamp(size_window, 1, kMaxSizeWindow)),
       size_(m.box.size),
       num_points_(m.num_points),
@@ -45,6 +46,7 @@ Track::Track(int id, const Measurement& m, double stamp, const KalmanConfig& kal
       score_sum_(m.score) {
   history_.push_back(Sample{stamp, m.box.center, Eigen::Vector3d::Zero(), false});
   sizes_.push_back(m.box.size);
+  fixes_.push_back(Fix{stamp, filter_.position()});
 }
 
 void Track::predict(double dt, bool constant_velocity) {
@@ -95,6 +97,12 @@ void Track::update(const Measurement& m, double stamp) {
     ++old;
   history_.erase(history_.begin(), history_.begin() + static_cast<std::ptrdiff_t>(old));
   smoothSize(m.box.size);
+  fixes_.push_back(Fix{stamp, filter_.position()});
+  std::size_t stale = 0;
+  while (stale + 1 < fixes_.size() && (fixes_.size() - stale > kMaxHistory ||
+                                       stamp - fixes_[stale].stamp > path_window_s_ + kStampSlack))
+    ++stale;
+  fixes_.erase(fixes_.begin(), fixes_.begin() + static_cast<std::ptrdiff_t>(stale));
   num_points_ = m.num_points;
   spread_ = m.spread;
   ++hits_;
@@ -118,6 +126,27 @@ void Track::smoothSize(const Eigen::Vector3d& size) {
     if (n % 2 == 0) median = 0.5 * (median + *std::max_element(axis.begin(), axis.begin() + mid));
     size_(a) = median;
   }
+}
+
+Eigen::Vector3d Track::pathVelocity() const {
+  if (fixes_.size() < 3 || fixes_.back().stamp - fixes_.front().stamp < path_window_s_ / 6.0)
+    return velocity();
+  double mean_t = 0.0;
+  Eigen::Vector3d mean_p = Eigen::Vector3d::Zero();
+  for (const Fix& f : fixes_) {
+    mean_t += f.stamp;
+    mean_p += f.position;
+  }
+  const auto n = static_cast<double>(fixes_.size());
+  mean_t /= n;
+  mean_p /= n;
+  double stt = 0.0;
+  Eigen::Vector3d stp = Eigen::Vector3d::Zero();
+  for (const Fix& f : fixes_) {
+    stt += (f.stamp - mean_t) * (f.stamp - mean_t);
+    stp += (f.stamp - mean_t) * (f.position - mean_p);
+  }
+  return stt > 0.0 ? Eigen::Vector3d(stp / stt) : velocity();
 }
 
 }  // namespace lvdot

@@ -156,7 +156,8 @@ ObstacleFrame Tracker::update(const DetectionFrame& frame, const Cloud* scene_cl
     if (det_matched[j] || static_cast<int>(tracks_.size()) >= config_.max_tracks ||
         !clearForBirth(meas[j]))
       continue;
-    tracks_.emplace_back(next_id_++, meas[j], stamp, kalman_, config_.size_window);
+    tracks_.emplace_back(next_id_++, meas[j], stamp, kalman_, config_.size_window,
+                         config_.path_window_s);
     classify(tracks_.back(), *source[j], meas[j], past, have_scene, stamp);
     matched.push_back(1);
   }
@@ -184,6 +185,8 @@ ObstacleFrame Tracker::output(double frame_stamp, double stamp,
     o.box = t.box();
     o.velocity = t.velocity();
     o.acceleration = t.acceleration();
+    o.motion_cov = t.covariance();
+    o.path_velocity = t.pathVelocity();
     o.dynamic = t.dynamic().dynamic;
     o.person = t.dynamic().person;
     o.age = t.age();

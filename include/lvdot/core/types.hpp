@@ -2,6 +2,7 @@
 // The data that flows between stages: sensor frames in, detections, tracked obstacles out.
 #include <Eigen/Core>
 #include <cstdint>
+#include <limits>
 #include <opencv2/core/mat.hpp>
 #include <string>
 #include <vector>
@@ -70,6 +71,13 @@ struct DetectionFrame {
   std::string frame_id = "map";  // the boxes' frame (the world frame once detected)
 };
 
+// A point of an obstacle's predicted path (docs/formats.md §4).
+struct PathPoint {
+  double t = 0.0;                                    // s after the frame's stamp
+  Eigen::Vector3d center = Eigen::Vector3d::Zero();  // world frame
+  Eigen::Matrix2d cov = Eigen::Matrix2d::Zero();     // bird's-eye (x, y) covariance, m²
+};
+
 // A tracked obstacle as reported to users (docs/formats.md §4).
 struct Obstacle {
   int id = 0;
@@ -79,6 +87,14 @@ struct Obstacle {
   bool dynamic = false;
   bool person = false;
   int age = 0;  // frames since the track was born
+  // Covariance of (position, velocity, acceleration) along one axis, from the track's
+  // filter (the axes share it): what the predicted path's uncertainty grows from.
+  Eigen::Matrix3d motion_cov = Eigen::Matrix3d::Zero();
+  // The velocity its predicted path starts with (the slope of the track's recent positions);
+  // NaN: `velocity`.
+  Eigen::Vector3d path_velocity =
+      Eigen::Vector3d::Constant(std::numeric_limits<double>::quiet_NaN());
+  std::vector<PathPoint> prediction;  // where it will be; empty when prediction is off
 };
 
 struct ObstacleFrame {

@@ -27,7 +27,9 @@ bool trackable(const Measurement& m);
 
 class Track {
  public:
-  Track(int id, const Measurement& m, double stamp, const KalmanConfig& kalman, int size_window);
+  // `path_window_s`: how far back pathVelocity() looks.
+  Track(int id, const Measurement& m, double stamp, const KalmanConfig& kalman, int size_window,
+        double path_window_s = 0.5);
 
   // Start of a frame: propagate by dt and grow one frame older.
   void predict(double dt, bool constant_velocity);
@@ -44,6 +46,13 @@ class Track {
   Eigen::Vector3d position() const { return filter_.position(); }
   Eigen::Vector3d velocity() const { return filter_.velocity(); }
   Eigen::Vector3d acceleration() const { return filter_.acceleration(); }
+  // The slope of the filter's positions after its updates of the last path_window_s (least
+  // squares; the filter's velocity until they span a sixth of it): what a predicted path
+  // starts with. The filter's own velocity leans on V_t, the mean velocity of the last
+  // kalman.velocity_window_s, and so lags a walker's turn by half of that.
+  Eigen::Vector3d pathVelocity() const;
+  // The filter's covariance of (p, v, a) along one axis.
+  const Eigen::Matrix3d& covariance() const { return filter_.covariance(); }
   const Eigen::Vector3d& size() const { return size_; }  // smoothed
   Box3 box() const { return Box3{filter_.position(), size_}; }
   // The feature the track expects its next detection to have, anchored at its prediction.
@@ -69,6 +78,12 @@ class Track {
   KalmanFilter filter_;
   std::vector<Sample> history_;         // newest last, those of the last velocity_window_s
   std::vector<Eigen::Vector3d> sizes_;  // newest last, at most size_window entries
+  struct Fix {
+    double stamp;
+    Eigen::Vector3d position;  // the filter's, after the update
+  };
+  std::vector<Fix> fixes_;  // newest last, those of the last path_window_s
+  double path_window_s_;
   int size_window_;
   Eigen::Vector3d size_;
   double num_points_;
