@@ -54,7 +54,8 @@ struct TrackerConfig {
   // person.
   double birth_clearance = 0.0;
   // s of a track's own positions whose slope starts its predicted path (Track::pathVelocity;
-  // measured on crowd seeds 1, 2: 0.3 s gave the smallest mean error 1 s and 2 s ahead, 0.5 and 0.8 s more).
+  // measured on crowd seeds 1, 2: 0.3 s gave the smallest mean error 1 s and 2 s ahead, 0.5 and 0.8
+  // s more).
   double path_window_s = 0.3;
 };
 
