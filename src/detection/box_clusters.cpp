@@ -4,6 +4,8 @@
 #include <cmath>
 #include <utility>
 
+#include "lvdot/core/beam_edge.hpp"
+
 namespace lvdot {
 
 bool cutByBeams(const Box3& visible, const Eigen::Vector3d& viewpoint,
@@ -11,11 +13,10 @@ bool cutByBeams(const Box3& visible, const Eigen::Vector3d& viewpoint,
   if (!std::isfinite(limits.cut_elevation_deg)) return false;
   // The lowest returns come from the near face, where the edge is highest.
   const Eigen::Vector3d lo = visible.min(), hi = visible.max();
-  const double dx = std::max({lo.x() - viewpoint.x(), 0.0, viewpoint.x() - hi.x()});
-  const double dy = std::max({lo.y() - viewpoint.y(), 0.0, viewpoint.y() - hi.y()});
-  constexpr double kDegToRad = 3.14159265358979323846 / 180.0;
+  const Eigen::Vector2d near(std::clamp(viewpoint.x(), lo.x(), hi.x()),
+                             std::clamp(viewpoint.y(), lo.y(), hi.y()));
   const double edge =
-      viewpoint.z() + std::hypot(dx, dy) * std::tan(limits.cut_elevation_deg * kDegToRad);
+      beamEdgeHeight(viewpoint, limits.world_from_sensor, near, limits.cut_elevation_deg);
   return edge > limits.ground_height + limits.cut_margin && lo.z() <= edge + limits.cut_margin;
 }
 

@@ -36,6 +36,7 @@ LidarDetections LidarDetector::detect(const LidarScan& scan, const Pose& world_f
                     config_.structure_top_margin, config_.split);
   if (config_.min_elevation_deg > -90.0) limits.cut_elevation_deg = config_.min_elevation_deg;
   limits.ground_height = config_.ground_height;
+  limits.world_from_sensor = world_from_lidar.linear();
   out.detections = clusterAndBox(out.cloud, world_from_lidar.translation(), config_.dbscan, limits,
                                  box_config_, kFromLidar);
   return out;

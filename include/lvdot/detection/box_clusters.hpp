@@ -27,7 +27,10 @@ struct ClusterLimits {
   // flat clutter: it is kept, and its whole box reaches the floor.
   double cut_elevation_deg = std::numeric_limits<double>::quiet_NaN();
   double cut_margin = 0.1;     // m, a bottom this close above the edge lies on it
-  double ground_height = 0.2;  // m, world z of the floor band's top (cut there: flat)
+  double ground_height = 0.2;  // m, height of the floor band's top (cut there: flat)
+  // The sensor's orientation in the world: the beam edge is an elevation in its own frame
+  // (beam_edge.hpp), so a pitched or rolled LiDAR's edge is found where it is.
+  Eigen::Matrix3d world_from_sensor = Eigen::Matrix3d::Identity();
 };
 
 // Whether a visible box's bottom lies on the lower beam edge of `limits` (see there).

@@ -60,6 +60,7 @@ struct FusionInput {
   // The LiDAR's centre (world frame; the camera's in camera mode): the origin of the
   // coverage test and the viewpoint of re-estimated whole boxes.
   Eigen::Vector3d viewpoint = Eigen::Vector3d::Zero();
+  Eigen::Matrix3d lidar_rotation = Eigen::Matrix3d::Identity();  // world_from_lidar's
 };
 
 struct FusionStats {

@@ -9,11 +9,13 @@ namespace lvdot {
 
 struct LidarCoverage {
   Eigen::Vector3d origin = Eigen::Vector3d::Zero();  // LiDAR centre, world frame
+  // The LiDAR's orientation in the world: its elevation band is in its own frame
+  // (beam_edge.hpp), so a pitched or rolled sensor's coverage is where its beams are.
+  Eigen::Matrix3d world_from_lidar = Eigen::Matrix3d::Identity();
   // Horizontal distance from the origin. Within a metre the Mid-360's -7° lower edge
   // passes above a person's knees but still hits the torso, so near boxes count too.
   double min_range = 0.3, max_range = 15.0;  // m
-  // Elevation band of the beams (Mid-360: -7° to 52°), measured in the world frame, which
-  // is right for a level sensor (a ground robot or a hovering drone).
+  // Elevation band of the beams (Mid-360: -7° to 52°), in the LiDAR's frame.
   double min_elevation_deg = -7.0, max_elevation_deg = 52.0;
   // A box is covered when at least this much of its height lies inside the beam band at
   // its distance: a few centimetres of a box's top in view give the LiDAR too few returns.
