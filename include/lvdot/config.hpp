@@ -7,6 +7,7 @@
 #include <vector>
 
 #include "lvdot/color/yolo_config.hpp"
+#include "lvdot/core/floor.hpp"
 #include "lvdot/core/rig.hpp"
 #include "lvdot/depth/depth_dbscan_detector.hpp"
 #include "lvdot/depth/ensemble.hpp"
@@ -57,6 +58,10 @@ struct RigConfig {
   Eigen::Matrix4d body_to_lidar = Eigen::Matrix4d::Identity();
   // The cameras, the primary first (see SensorRig::cameras); an empty list: no camera.
   std::vector<CameraConfig> cameras{CameraConfig{}};
+  // World z of the floor (pipeline.floor fixed; with auto, the height used until the first
+  // fit). The odometry's world must be gravity-aligned; its origin need not be on the floor
+  // (FAST-LIO's camera_init is at the LiDAR: floor_z = -(LiDAR's height above the floor)).
+  double floor_z = 0.0;  // m
 
   RigConfig();  // a Mid-360 10 cm above the body origin and one forward D435i
   SensorRig toRig() const;
@@ -91,12 +96,16 @@ struct PipelineConfig {
   // 2D boxes this far from the tick's stamp are stale and ignored (the reference keeps the
   // last YOLO result forever). About 1.5 frames of a 15 Hz detector.
   double boxes_lifetime = 0.1;  // s
+  // Height bands are measured from the floor: "fixed" at rig.floor_z, or "auto": fitted
+  // per scan to the lowest flat returns near the robot (core/floor.hpp, section floor).
+  std::string floor = "fixed";
 };
 
 struct Config {
   TopicsConfig topics;
   RigConfig rig;
   PipelineConfig pipeline;
+  FloorConfig floor;
   LidarDetectorConfig lidar;
   WholeBoxConfig whole_box;
   DepthDetectorConfig depth;

@@ -46,6 +46,8 @@ void visitRig(RigConfig& c, V& v) {
   v.field("body_to_lidar", c.body_to_lidar, "row-major 4x4 pose of the LiDAR in the body frame");
   v.list("cameras", c.cameras, "RGB-D cameras, the primary first ([] for none)",
          [&](CameraConfig& camera) { visitCamera(camera, v); });
+  v.field("floor_z", c.floor_z,
+          "m, world z of the floor (pipeline.floor fixed; auto: until a fit)");
 }
 
 template <class V>
@@ -69,6 +71,27 @@ void visitPipeline(PipelineConfig& c, V& v) {
           kNonNegative);
   v.field("boxes_lifetime", c.boxes_lifetime, "s, older 2D boxes are stale and ignored",
           kNonNegative);
+  v.field("floor", c.floor, "fixed (rig.floor_z) or auto (fitted per scan): height bands' zero");
+}
+
+template <class V>
+void visitFloor(FloorConfig& c, V& v) {
+  v.field("cell_size", c.cell_size, "m, grid cells of the floor fit", kPositive);
+  v.field("min_radius", c.min_radius, "m, nearest horizontal distance of the returns used",
+          kNonNegative);
+  v.field("max_radius", c.max_radius, "m, farthest horizontal distance of the returns used",
+          kPositive);
+  v.field("cell_points", c.cell_points, "a cell's floor is its n-th lowest return", Range{1, 1e6});
+  v.field("layer", c.layer, "m, a cell's low layer: returns this close to that low", kPositive);
+  v.field("min_spread", c.min_spread, "m, a flat cell's low layer spreads this much both ways",
+          kNonNegative);
+  v.field("min_cells", c.min_cells, "flat cells on the plane a fit needs", Range{3, 1e6});
+  v.field("inlier_distance", c.inlier_distance, "m, a cell this close to the plane is on it",
+          kPositive);
+  v.field("max_slope_deg", c.max_slope_deg, "deg, steeper planes are no floor", Range{0.0, 45.0});
+  v.field("iterations", c.iterations, "RANSAC samples per scan", Range{1, 1e6});
+  v.field("smoothing_s", c.smoothing_s, "s, time constant of the smoothing over scans",
+          kNonNegative);
 }
 
 template <class V>
@@ -85,8 +108,8 @@ void visitLidar(LidarDetectorConfig& c, V& v) {
   v.field("min_range", c.min_range, "m, closer returns (the robot itself) are dropped",
           kNonNegative);
   v.field("max_range", c.max_range, "m, farther returns are dropped", kPositive);
-  v.field("ground_height", c.ground_height, "m, world z at or below which points are floor");
-  v.field("roof_height", c.roof_height, "m, world z at or above which points are ceiling");
+  v.field("ground_height", c.ground_height, "m above the floor: at or below, points are floor");
+  v.field("roof_height", c.roof_height, "m above the floor: at or above, points are ceiling");
   v.field("sigma_dist", c.sigma_dist, "m, thinning keeps a point with probability exp(-d/sigma^2)",
           kPositive);
   v.field("max_points", c.max_points, "N_max: the voxel filter caps the cloud at this size",
@@ -117,7 +140,8 @@ void visitLidar(LidarDetectorConfig& c, V& v) {
 template <class V>
 void visitWholeBox(WholeBoxConfig& c, V& v) {
   v.field("enabled", c.enabled, "estimate whole objects; false = boxes of the visible points");
-  v.field("floor_height", c.floor_height, "m, world z of the floor obstacles stand on");
+  v.field("floor_height", c.floor_height,
+          "m above the floor (pipeline.floor) of what obstacles stand on");
   v.field("max_floor_gap", c.max_floor_gap, "m, extend to the floor boxes whose bottom is lower",
           kNonNegative);
   v.field("person_diameter", c.person_diameter, "m, footprint prior of person-like clusters",
@@ -136,8 +160,8 @@ void visitDepth(DepthDetectorConfig& c, V& v) {
   v.field("max_depth", c.max_depth, "m, farther pixels are ignored", kPositive);
   v.field("margin", c.margin, "px, image border left out", Range{0, 10000});
   v.field("stride", c.stride, "px, every stride-th row and column", Range{1, 64});
-  v.field("ground_height", c.ground_height, "m, world z at or below which points are floor");
-  v.field("roof_height", c.roof_height, "m, world z at or above which points are ceiling");
+  v.field("ground_height", c.ground_height, "m above the floor: at or below, points are floor");
+  v.field("roof_height", c.roof_height, "m above the floor: at or above, points are ceiling");
   v.field("voxel_size", c.voxel_size, "m, voxel filter", kPositive);
   v.field("voxel_min_points", c.voxel_min_points, "voxels with fewer samples are speckle",
           Range{1, 1e6});
@@ -185,8 +209,8 @@ void visitUDepth(UDepthConfig& c, V& v) {
           Range{1, 1e6});
   v.field("box_from_points", c.box_from_points,
           "whole box from region points (else reference box)");
-  v.field("ground_height", c.ground_height, "m, world z at or below which points are floor");
-  v.field("roof_height", c.roof_height, "m, world z at or above which points are ceiling");
+  v.field("ground_height", c.ground_height, "m above the floor: at or below, points are floor");
+  v.field("roof_height", c.roof_height, "m above the floor: at or above, points are ceiling");
   v.field("structure_top_margin", c.structure_top_margin,
           "m, regions reaching this close to roof_height are structure (< 0: off)");
   v.field("max_object_size", c.max_object_size, "m, larger boxes are structure", kPositive);
@@ -359,6 +383,7 @@ void visitConfig(Config& c, V& v) {
   v.section("topics", [&] { visitTopics(c.topics, v); });
   v.section("rig", [&] { visitRig(c.rig, v); });
   v.section("pipeline", [&] { visitPipeline(c.pipeline, v); });
+  v.section("floor", [&] { visitFloor(c.floor, v); });
   v.section("lidar", [&] { visitLidar(c.lidar, v); });
   v.section("whole_box", [&] { visitWholeBox(c.whole_box, v); });
   v.section("depth", [&] { visitDepth(c.depth, v); });

@@ -271,6 +271,10 @@ void checkRelations(const Config& c) {
   if (source != "auto" && source != "odometry" && source != "tf" && source != "static")
     throw ConfigError("pipeline.pose_source",
                       "expected auto, odometry, tf or static, got '" + source + "'");
+  if (!validFloorMode(c.pipeline.floor))
+    throw ConfigError("pipeline.floor", "expected auto or fixed, got '" + c.pipeline.floor + "'");
+  if (c.floor.min_radius >= c.floor.max_radius)
+    throw ConfigError("floor.min_radius", "must be less than floor.max_radius");
   if (c.lidar.stamp_at != "start" && c.lidar.stamp_at != "end")
     throw ConfigError("lidar.stamp_at", "expected start or end, got '" + c.lidar.stamp_at + "'");
   const LidarCoverage& cov = c.fusion.lidar_coverage;

@@ -61,7 +61,9 @@ nlohmann::json toJson(const PipelineCounters& c) {
           {"splits", c.splits},
           {"persons", c.persons},
           {"frames_out", c.frames_out},
-          {"frames_extrapolated", c.frames_extrapolated}};
+          {"frames_extrapolated", c.frames_extrapolated},
+          {"floor_fits", c.floor_fits},
+          {"floor_misses", c.floor_misses}};
 }
 
 nlohmann::json toJson(const SyncCounters& c) {

@@ -1,7 +1,10 @@
 #include "lvdot/pipeline/pipeline.hpp"
 
+#include <algorithm>
 #include <chrono>
+#include <cstdio>
 #include <future>
+#include <limits>
 #include <stdexcept>
 
 #include "lvdot/depth/depth_image.hpp"
@@ -19,7 +22,9 @@ Pipeline::Pipeline(const Config& config, Mode mode, std::unique_ptr<Detector2D> 
       lidar_(config.lidar, config.whole_box),
       depth_(config.depth, config.udepth, config.ensemble, config.whole_box),
       color_(std::move(color)),
-      tracker_(config.tracker, config.association, config.kalman, config.dynamic) {
+      tracker_(config.tracker, config.association, config.kalman, config.dynamic),
+      floor_(config.floor, config.rig.floor_z),
+      floor_z_(config.rig.floor_z) {
   if (mode_ != Mode::kLidar && rig_.cameras.empty())
     throw std::invalid_argument(toString(mode_) + " mode needs a camera, but rig.cameras is empty");
 }
@@ -97,7 +102,64 @@ PipelineCounters Pipeline::counters() const {
   c.depth_out_of_order = s.depth.out_of_order;
   c.boxes_no_pose = s.boxes.no_pose + s.color.no_pose;
   c.boxes_out_of_order = s.boxes.out_of_order + s.color.out_of_order;
+  c.floor_fits = floor_.fits();
+  c.floor_misses = floor_.misses();
   return c;
+}
+
+std::vector<std::string> Pipeline::takeNotes() {
+  std::vector<std::string> notes = sync_.takeNotes();
+  notes.insert(notes.end(), notes_.begin(), notes_.end());
+  notes_.clear();
+  return notes;
+}
+
+namespace {
+
+void raise(std::vector<Detection>& detections, double dz) {
+  const auto dzf = static_cast<float>(dz);
+  for (Detection& d : detections) {
+    d.box.center.z() += dz;
+    d.visible.center.z() += dz;
+    for (Point& p : d.points) p.z() += dzf;
+  }
+}
+
+}  // namespace
+
+// The floor under the robot for this tick: fixed, or the scan's and depth frames' fit
+// smoothed over time (the last height when no floor is in view: counted, noted once).
+double Pipeline::estimateFloor(const SyncFrame& frame) {
+  if (config_.pipeline.floor != "auto") return config_.rig.floor_z;
+  ScopedTimer t(timings_, "floor");
+  floor_samples_.clear();
+  double top = std::numeric_limits<double>::lowest();  // the floor is below every sensor
+  if (frame.scan) {
+    const Pose world_from_lidar = frame.world_from_body * rig_.body_to_lidar;
+    appendScanSamples(frame.scan->points, world_from_lidar, 2, floor_samples_);
+    top = std::max(top, world_from_lidar.translation().z());
+  }
+  for (const Posed<DepthFrame>& posed : frame.depth) {
+    const CameraRig& camera = rig_.cameras[static_cast<std::size_t>(posed.message.camera)];
+    const Pose world_from_camera = posed.world_from_body * camera.body_to_depth;
+    appendDepthSamples(posed.message.depth, camera.depth, world_from_camera, 8,
+                       config_.depth.max_depth, floor_samples_);
+    top = std::max(top, world_from_camera.translation().z());
+  }
+  const Eigen::Vector3d at = frame.world_from_body.translation();
+  const FloorFit fit =
+      fitFloor(floor_samples_, Eigen::Vector3d(at.x(), at.y(), top), config_.floor);
+  const double z = floor_.update(frame.stamp, fit);
+  if (!fit.found && !floor_noted_) {
+    floor_noted_ = true;
+    char line[200];
+    std::snprintf(line, sizeof line,
+                  "floor: no floor in view at stamp %.3f (%d flat cells, %d on a plane); "
+                  "keeping %.3f m (such ticks are counted: floor_misses)",
+                  frame.stamp, fit.cells, fit.inliers, z);
+    notes_.push_back(line);
+  }
+  return z;
 }
 
 std::optional<ObstacleFrame> Pipeline::step(SyncFrame frame) {
@@ -121,6 +183,8 @@ std::optional<ObstacleFrame> Pipeline::step(SyncFrame frame) {
 // The tick's detectors side by side: depth and color each on a thread of their own while
 // the LiDAR's runs here (they share nothing; their timings merge afterwards in one order).
 ObstacleFrame Pipeline::tick(SyncFrame& frame) {
+  floor_z_ = estimateFloor(frame);
+  floor_from_world_ = Pose(Eigen::Translation3d(0.0, 0.0, -floor_z_));
   Detected detected;
   StageTimings lidar_timings, depth_timings, color_timings;
   std::future<void> depth_task, color_task;
@@ -144,6 +208,11 @@ ObstacleFrame Pipeline::tick(SyncFrame& frame) {
 
   Cloud cloud = std::move(detected.cloud);
   std::vector<Detection> detections = fuseFrame(detected);
+  if (floor_z_ != 0.0) {  // from the floor's frame back into the world
+    raise(detections, floor_z_);
+    for (Point& p : cloud) p.z() += static_cast<float>(floor_z_);
+    detected.origin.z() += floor_z_;
+  }
   ObstacleFrame obstacles;
   {
     ScopedTimer t(timings_, "tracking");
@@ -167,6 +236,7 @@ std::vector<Detection> Pipeline::fuseFrame(Detected& detected) {
   FusionInput in;
   in.have_lidar = mode_ == Mode::kFused;
   in.viewpoint = detected.origin;
+  in.lidar_rotation = detected.lidar_rotation;
   if (in.have_lidar) {
     in.lidar = std::move(detected.lidar);
     in.visual = std::move(detected.visual);

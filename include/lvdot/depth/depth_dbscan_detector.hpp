@@ -16,8 +16,8 @@ struct DepthDetectorConfig {
   double max_depth = 5.0;      // m; beyond, noise (σ ≈ 0.002 z², 5 cm at 5 m) blurs clusters
   int margin = 10;             // px, image border left out: stereo edges are unreliable
   int stride = 2;              // px, every stride-th row and column (~71,000 of 307,200 px)
-  double ground_height = 0.2;  // m, world z; points at or below are floor
-  double roof_height = 2.0;    // m, world z; points at or above are ceiling
+  double ground_height = 0.2;  // m above the floor; points at or below are floor
+  double roof_height = 2.0;    // m above the floor; points at or above are ceiling
   double voxel_size = 0.1;     // m, voxel filter: one point (the centroid) per voxel
   int voxel_min_points = 5;    // voxels holding fewer samples are speckle or flying pixels
   int max_points = 3000;       // cap after the voxel filter (capPoints), bounds DBSCAN's time

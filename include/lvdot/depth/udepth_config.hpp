@@ -65,7 +65,8 @@ struct UDepthConfig {
   // office its mean IoU with the people's truth boxes is 0.34, against 0.82 (UDepthSim).
   bool box_from_points = true;
 
-  // World-frame rejection, as the LiDAR detector: points at or below ground_height are
+  // World-frame rejection, as the LiDAR detector (heights above the floor, as there: the
+  // pipeline detects in the floor's frame, pipeline.hpp): points at or below ground_height are
   // floor, regions whose pixels reach roof_height − structure_top_margin are walls or
   // pillars, larger or flatter visible boxes are structure or clutter.
   double ground_height = 0.2;                      // m

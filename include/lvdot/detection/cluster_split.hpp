@@ -12,7 +12,7 @@ namespace lvdot {
 
 struct ClusterSplitConfig {
   bool enabled = true;
-  double split_height = 1.2;  // m, world z; only the person reaches above it
+  double split_height = 1.2;  // m above the floor; only the person reaches above it
   double margin = 0.05;       // m, beyond the person's fitted radius a low point is not theirs
   int min_points = 8;         // each part keeps at least this many points, or no split
 };

@@ -11,7 +11,7 @@ namespace lvdot {
 
 struct WholeBoxConfig {
   bool enabled = true;             // false: boxes around the visible points only (the reference)
-  double floor_height = 0.0;       // m, world z of the floor that obstacles stand on
+  double floor_height = 0.0;       // m above the floor (pipeline.floor) obstacles stand on
   double max_floor_gap = 1.3;      // m, extend to the floor only boxes whose bottom is below this
   double person_diameter = 0.5;    // m, footprint prior of a person-like cluster
   double person_max_width = 0.8;   // m, widest visible chord that still counts as person-like

@@ -12,8 +12,8 @@ namespace lvdot {
 struct LidarDetectorConfig {
   double min_range = 0.3;             // m, sensor frame; closer returns hit the robot itself
   double max_range = 15.0;            // m, indoor obstacles further away do not matter yet
-  double ground_height = 0.2;         // m, world z; points at or below are floor
-  double roof_height = 2.0;           // m, world z; points at or above are ceiling
+  double ground_height = 0.2;         // m above the floor; points at or below are floor
+  double roof_height = 2.0;           // m above the floor; points at or above are ceiling
   double sigma_dist = 6.0;            // m, thinning: keep probability exp(−d/σ²)
   int max_points = 3000;              // N_max: the voxel filter caps the cloud at this many points
   double voxel_size = 0.1;            // m, starting voxel of that cap

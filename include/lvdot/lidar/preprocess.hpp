@@ -27,7 +27,7 @@ Cloud thinByDistance(const Cloud& cloud, const Eigen::Vector3d& origin, double s
 
 struct ScanFilterConfig {
   double min_range = 0.3, max_range = 15.0;  // m, sensor frame
-  double ground = 0.2, roof = 2.0;           // m, world z band
+  double ground = 0.2, roof = 2.0;           // m above the floor
   double sigma = 6.0;                        // m, thinning
 };
 

@@ -8,6 +8,11 @@
 // side (LiDAR on this thread, depth and color on their own), then fusion and tracking.
 // Between LiDAR ticks each depth frame's stamp also gets an output frame, the tracks
 // carried forward, so the output runs at least at the camera's rate.
+//
+// Detection and fusion run in the floor's frame: the world shifted in z so that the floor
+// (pipeline.floor: fixed at rig.floor_z, or fitted per tick, core/floor.hpp) is at z = 0,
+// so every detector's height band is a height above the floor. Their boxes and points are
+// shifted back into the world before tracking.
 #include <memory>
 #include <optional>
 #include <string>
@@ -15,6 +20,7 @@
 
 #include "lvdot/color/detector_2d.hpp"
 #include "lvdot/config.hpp"
+#include "lvdot/core/floor.hpp"
 #include "lvdot/core/messages.hpp"
 #include "lvdot/core/timing.hpp"
 #include "lvdot/depth/visual_depth_detector.hpp"
@@ -52,9 +58,11 @@ class Pipeline {
   // The message counts, with what the Synchronizer skipped.
   PipelineCounters counters() const;
   const SyncCounters& sync() const { return sync_.counters(); }
-  // Conditions worth one log line each (a stream gone quiet, stamps far off): see
-  // Synchronizer::takeNotes.
-  std::vector<std::string> takeNotes() { return sync_.takeNotes(); }
+  // Conditions worth one log line each (a stream gone quiet, stamps far off: see
+  // Synchronizer::takeNotes; the first tick with no floor in view).
+  std::vector<std::string> takeNotes();
+  // The floor height (world z) the last tick used.
+  double floorHeight() const { return floor_z_; }
   const FrameSnapshot& last() const { return last_; }
   // Scans with per-point times moved point by point (lidar.deskew), and their points left
   // at the scan's pose for want of a body pose at their time.
@@ -66,6 +74,7 @@ class Pipeline {
     std::vector<Detection> lidar;  // and the LiDAR's cloud and viewpoint
     Cloud cloud;
     Eigen::Vector3d origin = Eigen::Vector3d::Zero();
+    Eigen::Matrix3d lidar_rotation = Eigen::Matrix3d::Identity();
     std::vector<Detection> primary;  // camera mode: the tick's own depth frame, its cloud...
     Cloud depth_cloud;
     Eigen::Vector3d depth_origin = Eigen::Vector3d::Zero();
@@ -81,6 +90,7 @@ class Pipeline {
   void detectDepth(const SyncFrame& frame, Detected& out, StageTimings& timings);
   std::vector<CameraView> viewsOf(const SyncFrame& frame, StageTimings& timings);
   std::vector<Detection> fuseFrame(Detected& detected);
+  double estimateFloor(const SyncFrame& frame);
 
   Config config_;
   Mode mode_;
@@ -96,6 +106,12 @@ class Pipeline {
   PipelineCounters counters_;
   DeskewCounters deskew_;
   FrameSnapshot last_;
+  FloorEstimator floor_;
+  double floor_z_ = 0.0;                      // the tick's floor, world z
+  Pose floor_from_world_ = Pose::Identity();  // the shift by -floor_z_
+  std::vector<std::string> notes_;            // the pipeline's own
+  bool floor_noted_ = false;
+  Cloud floor_samples_;  // the fit's input, reused between ticks
 };
 
 }  // namespace lvdot

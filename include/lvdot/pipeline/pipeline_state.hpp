@@ -21,6 +21,7 @@ struct PipelineCounters {
   long ticks_with_visual = 0, ticks_with_boxes = 0;  // fusion ticks that had camera data
   long visual_fused = 0, visual_dropped = 0, visual_kept = 0, splits = 0, persons = 0;
   long frames_out = 0, frames_extrapolated = 0;
+  long floor_fits = 0, floor_misses = 0;  // pipeline.floor auto: ticks with / without a fit
 };
 
 // The last processed depth frame's intermediate results, for debug pictures.
