@@ -6,6 +6,7 @@
 #include <fstream>
 #include <iostream>
 #include <memory>
+#include <numbers>
 
 #include "commands.hpp"
 #include "lvdot/io/config_yaml.hpp"
@@ -26,10 +27,12 @@ struct SimCommandOptions {
   double duration = 20.0;
   std::string out = "lvdot-sim";
   std::string config;
-  double camera_rate = 15.0;  // depth and color frames per second
-  double lidar_rate = 10.0;   // LiDAR scans per second
-  int lidar_points = 0;       // rays per scan; 0: a Mid-360's 200k a second over the rate
-  bool compressed = false;    // images as image_transport's compressed topics
+  double camera_rate = 15.0;     // depth and color frames per second
+  double lidar_rate = 10.0;      // LiDAR scans per second
+  int lidar_points = 0;          // rays per scan; 0: a Mid-360's 200k a second over the rate
+  bool compressed = false;       // images as image_transport's compressed topics
+  double world_z_offset = 0.0;   // m, the odometry's world origin above the floor
+  double lidar_pitch_deg = 0.0;  // the LiDAR's mount pitched (positive: forward beams down)
 };
 
 void writeLines(const std::string& path, const std::vector<DetectionFrame>& frames) {
@@ -63,7 +66,13 @@ int runSim(const SimCommandOptions& o) {
   options.lidar.rate = o.lidar_rate;
   options.lidar.points =
       o.lidar_points > 0 ? o.lidar_points : static_cast<int>(std::lround(200000.0 / o.lidar_rate));
-  sim::Simulator simulator(o.scenario, o.seed, config.rig.toRig(), options);
+  options.odometry.world_z_offset = o.world_z_offset;
+  SensorRig rig = config.rig.toRig();
+  // About the LiDAR's own y axis: the bag's tf_static reports the pitched mount.
+  if (o.lidar_pitch_deg != 0.0)
+    rig.body_to_lidar.rotate(
+        Eigen::AngleAxisd(o.lidar_pitch_deg * std::numbers::pi / 180.0, Eigen::Vector3d::UnitY()));
+  sim::Simulator simulator(o.scenario, o.seed, rig, options);
   std::filesystem::create_directories(o.out);
   const std::string det2d_path = o.out + "/det2d.jsonl";
   std::ofstream det2d(det2d_path);
@@ -113,6 +122,16 @@ Command addSimCommand(CLI::App& app) {
                "write depth as <depth topic>/compressedDepth (16-bit PNG, lossless after the mm "
                "rounding) and color as <color topic>/compressed (JPEG), as image_transport "
                "records them, instead of raw sensor_msgs/Image");
+  app.add_option("--world-z-offset", o->world_z_offset,
+                 "m, the odometry's world origin this far above the floor (poses and truth in "
+                 "that world; FAST-LIO's camera_init sits at the LiDAR)")
+      ->capture_default_str()
+      ->check(CLI::Range(-10.0, 10.0));
+  app.add_option("--lidar-pitch-deg", o->lidar_pitch_deg,
+                 "the LiDAR's mount pitched about its y axis (positive: forward beams down); the "
+                 "camera stays level")
+      ->capture_default_str()
+      ->check(CLI::Range(-45.0, 45.0));
   app.add_option("--config", o->config, "YAML configuration (topics, rig) read over the defaults");
   return [o] { return runSim(*o); };
 }

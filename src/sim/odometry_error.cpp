@@ -44,7 +44,10 @@ Eigen::Vector3d OdometryError::toOdometryWorld(const Eigen::Vector3d& point, con
                                                double t) const {
   const Eigen::Vector4d e = drift(t);
   const Eigen::Vector3d at = body.translation();
-  return Eigen::AngleAxisd(e[3], Eigen::Vector3d::UnitZ()) * (point - at) + at + e.head<3>();
+  Eigen::Vector3d out =
+      Eigen::AngleAxisd(e[3], Eigen::Vector3d::UnitZ()) * (point - at) + at + e.head<3>();
+  out.z() -= options_.world_z_offset;
+  return out;
 }
 
 Pose OdometryError::apply(const Pose& truth, double t, Rng& white) const {
@@ -55,6 +58,7 @@ Pose OdometryError::apply(const Pose& truth, double t, Rng& white) const {
   }
   Pose out = truth;
   out.translation() += e.head<3>();
+  out.translation().z() -= o.world_z_offset;
   // Yaw about the body's own position, as the odometry's heading error turns the world
   // around the robot, not around the world's origin.
   out.linear() =

@@ -127,7 +127,8 @@ json options(const SimOptions& o) {
         {"position_sigma", o.odometry.position_sigma},
         {"yaw_sigma", o.odometry.yaw_sigma},
         {"position_walk", o.odometry.position_walk},
-        {"yaw_walk", o.odometry.yaw_walk}}},
+        {"yaw_walk", o.odometry.yaw_walk},
+        {"world_z_offset", o.odometry.world_z_offset}}},
       {"calibration",
        {{"translation", o.calibration.translation}, {"rotation_deg", o.calibration.rotation_deg}}},
   };

@@ -25,6 +25,9 @@ struct OdometryOptions {
   // drifts half as fast (gravity is observed).
   double position_walk = 0.01;  // m/√s per horizontal axis
   double yaw_walk = 0.001;      // rad/√s
+  // Height of the odometry's world origin above the floor: the reported poses and the
+  // truth are this much lower (FAST-LIO's camera_init starts at the LiDAR: its height).
+  double world_z_offset = 0.0;  // m
 };
 
 class OdometryError {
@@ -43,6 +46,7 @@ class OdometryError {
   // `body`: the world turned by the yaw drift about the body and shifted by the position
   // drift. Truth is given in this frame, as a dataset labelled relative to the robot is:
   // the detector is scored on what it found around the robot, not on the odometry's drift.
+  // The world_z_offset applies too.
   Eigen::Vector3d toOdometryWorld(const Eigen::Vector3d& point, const Pose& body, double t) const;
 
  private:
