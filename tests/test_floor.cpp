@@ -190,3 +190,24 @@ TEST(BeamEdge, CutByBeamsIsJudgedInTheSensorFrame) {
   limits.world_from_sensor = pitched(-10);
   EXPECT_TRUE(cutByBeams(top, at, limits));
 }
+
+TEST(BeamEdge, ACutClusterReachesTheFloorHoweverHighTheEdge) {
+  // A head and shoulders 2.85-3.15 m behind a LiDAR 1.1 m up, 1.55-1.75 m high: pitched 15°
+  // forward-down the rear edge is +8° (1.5 m there), so the beams cut the person: the
+  // whole box goes to the floor. Level, the edge is at 0.75 m: a flat thing seen whole.
+  Cloud head;
+  for (int i = 0; i < 6; ++i)
+    for (int k = 0; k < 6; ++k)
+      head.emplace_back(-2.85f - 0.06f * static_cast<float>(i),
+                        -0.15f + 0.06f * static_cast<float>(k),
+                        1.55f + 0.04f * static_cast<float>((i + k) % 6));
+  ClusterLimits limits;
+  limits.cut_elevation_deg = -7.0;
+  const Eigen::Vector3d at(0, 0, 1.1);
+  EXPECT_TRUE(boxClusters({head}, at, limits, WholeBoxConfig{}, 0).empty());
+  limits.world_from_sensor = pitched(15);
+  const std::vector<Detection> cut = boxClusters({head}, at, limits, WholeBoxConfig{}, 0);
+  ASSERT_EQ(cut.size(), 1u);
+  EXPECT_NEAR(cut[0].box.min().z(), 0.0, 1e-9);
+  EXPECT_NEAR(cut[0].box.max().z(), 1.75, 1e-3);
+}

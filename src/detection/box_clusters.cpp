@@ -39,11 +39,17 @@ std::vector<Detection> boxClusters(std::vector<Cloud> clusters, const Eigen::Vec
   for (Cloud& points : parts) {
     const Box3 visible = boundingBox(points);
     if ((visible.size.array() > limits.max_size.array()).any()) continue;
-    if (visible.size.z() < limits.min_height && !cutByBeams(visible, viewpoint, limits)) continue;
+    const bool cut = cutByBeams(visible, viewpoint, limits);
+    if (visible.size.z() < limits.min_height && !cut) continue;
     if (visible.max().z() >= limits.max_top) continue;
+    // A cluster cut by the beams continues below their edge: its whole box reaches the
+    // floor however high the edge lies (a LiDAR pitched 15° forward-down sees people
+    // behind it from 1.5 m up at 3 m). A level sensor's edge is below it: no change.
+    WholeBoxConfig whole = box_config;
+    if (cut) whole.max_floor_gap = std::numeric_limits<double>::infinity();
     Detection d;
     d.visible = visible;
-    d.box = estimateWholeBox(points, viewpoint, box_config);
+    d.box = estimateWholeBox(points, viewpoint, whole);
     d.points = std::move(points);
     d.sources = source;
     out.push_back(std::move(d));
