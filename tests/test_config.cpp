@@ -112,3 +112,15 @@ TEST(Config, RejectsInvalidValuesNamingTheKey) {
 TEST(Config, MissingFileIsAnError) {
   EXPECT_THROW(loadConfig("/nonexistent/lvdot.yaml"), ConfigError);
 }
+
+TEST(Config, FloorKeys) {
+  const Config c =
+      parseConfig("pipeline: {floor: auto}\nrig: {floor_z: -0.5}\nfloor: {smoothing_s: 2}");
+  EXPECT_EQ(c.pipeline.floor, "auto");
+  EXPECT_DOUBLE_EQ(c.rig.floor_z, -0.5);
+  EXPECT_DOUBLE_EQ(c.floor.smoothing_s, 2.0);
+  EXPECT_EQ(Config{}.pipeline.floor, "fixed");  // the default keeps today's figures
+  EXPECT_NE(errorOf("pipeline: {floor: level}").find("pipeline.floor | "), std::string::npos);
+  EXPECT_NE(errorOf("floor: {min_radius: 9}").find("floor.min_radius"), std::string::npos);
+  EXPECT_NE(errorOf("floor: {min_cells: 2}").find("floor.min_cells"), std::string::npos);
+}
