@@ -116,7 +116,7 @@ std::vector<std::string> Pipeline::takeNotes() {
 
 namespace {
 
-void raise(std::vector<Detection>& detections, double dz) {
+void shiftUp(std::vector<Detection>& detections, double dz) {
   const auto dzf = static_cast<float>(dz);
   for (Detection& d : detections) {
     d.box.center.z() += dz;
@@ -209,7 +209,7 @@ ObstacleFrame Pipeline::tick(SyncFrame& frame) {
   Cloud cloud = std::move(detected.cloud);
   std::vector<Detection> detections = fuseFrame(detected);
   if (floor_z_ != 0.0) {  // from the floor's frame back into the world
-    raise(detections, floor_z_);
+    shiftUp(detections, floor_z_);
     for (Point& p : cloud) p.z() += static_cast<float>(floor_z_);
     detected.origin.z() += floor_z_;
   }
