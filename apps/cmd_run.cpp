@@ -235,7 +235,9 @@ int runBag(const RunOptions& o) {
 
 Command addRunCommand(CLI::App& app) {
   auto o = std::make_shared<RunOptions>();
-  app.add_option("--bag", o->bag, "ROS1 bag to read (topics from the configuration)");
+  app.add_option("--bag", o->bag,
+                 "ROS1 bag, MCAP file, rosbag2 .db3 or rosbag2 folder to read (topics from the "
+                 "configuration)");
   app.add_option("--config", o->config, "YAML configuration read over the defaults");
   app.add_option("--mode", o->mode, "lidar, camera or fused")->capture_default_str();
   app.add_option("--det2d", o->det2d, "2D boxes of an outside detector (det2d.jsonl)");

@@ -33,7 +33,19 @@ struct SimCommandOptions {
   bool compressed = false;       // images as image_transport's compressed topics
   double world_z_offset = 0.0;   // m, the odometry's world origin above the floor
   double lidar_pitch_deg = 0.0;  // the LiDAR's mount pitched (positive: forward beams down)
+  std::string format = "bag";    // bag (ROS1), mcap (ROS 2 CDR in MCAP) or db3 (rosbag2 folder)
 };
+
+// Where the scene goes: scene.bag, scene.mcap, or the rosbag2 folder scene/ (its
+// metadata.yaml written once the file is).
+std::string scenePath(const SimCommandOptions& o) {
+  if (o.format == "mcap") return o.out + "/scene.mcap";
+  if (o.format == "db3") {
+    std::filesystem::create_directories(o.out + "/scene");
+    return o.out + "/scene/scene_0.db3";
+  }
+  return o.out + "/scene.bag";
+}
 
 void writeLines(const std::string& path, const std::vector<DetectionFrame>& frames) {
   std::ofstream out(path);
@@ -80,19 +92,23 @@ int runSim(const SimCommandOptions& o) {
   ros1::ImageTransport transport;
   if (o.compressed)
     transport = {ros1::DepthTransport::kCompressedDepth, ros1::ColorTransport::kJpeg};
+  const std::string scene = scenePath(o);
   const auto summary = ros1::writeSimulationBag(
-      o.out + "/scene.bag", simulator, config.topics, {},
+      scene, simulator, config.topics, {},
       [&](const Detections2D& d) { det2d << toDet2dLine(d) << "\n"; }, config.rig.cameraTopics(),
       transport);
   det2d.close();
   if (!det2d) throw std::runtime_error(det2d_path + ": write failed");
+  if (o.format == "db3") ros1::writeRosbag2Metadata(o.out + "/scene", {"scene_0.db3"});
   writeTruth(o.out + "/truth.json", simulator.truth(), simulator.meta());
   writeBoxes(o.out, simulator, o.seed);
   std::cout << "lvdot sim: scenario " << o.scenario << ", seed " << o.seed << ", " << o.duration
             << " s: " << summary.scans << " LiDAR scans, " << summary.depth_frames
             << " depth frames, " << summary.odometry << " odometry, " << summary.detections
-            << " frames of 2D boxes\nwrote " << o.out
-            << "/{scene.bag, truth.json, det2d.jsonl, det3d.jsonl, det3d_clean.jsonl}\n";
+            << " frames of 2D boxes\nwrote " << o.out << "/{"
+            << std::filesystem::path(scene).lexically_relative(o.out).string()
+            << (o.format == "db3" ? ", scene/metadata.yaml" : "")
+            << ", truth.json, det2d.jsonl, det3d.jsonl, det3d_clean.jsonl}\n";
   return 0;
 }
 
@@ -132,6 +148,11 @@ Command addSimCommand(CLI::App& app) {
                  "camera stays level")
       ->capture_default_str()
       ->check(CLI::Range(-45.0, 45.0));
+  app.add_option("--format", o->format,
+                 "bag: a ROS1 bag (scene.bag); mcap: ROS 2 messages (CDR) in MCAP (scene.mcap); "
+                 "db3: a rosbag2 folder (scene/ with scene_0.db3 and metadata.yaml)")
+      ->capture_default_str()
+      ->check(CLI::IsMember({"bag", "mcap", "db3"}));
   app.add_option("--config", o->config, "YAML configuration (topics, rig) read over the defaults");
   return [o] { return runSim(*o); };
 }

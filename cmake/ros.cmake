@@ -34,6 +34,9 @@ foreach(found LVDOT_ROS_SER_FOUND LVDOT_ROSBAG_STORAGE BZIP2_FOUND LVDOT_ROS_MSG
   endif()
 endforeach()
 
+# ROS 2 bags (rosbag2 sqlite3, MCAP with zstd or lz4 chunks) are read without ROS 2.
+pkg_check_modules(LVDOT_ROS2_LIBS REQUIRED IMPORTED_TARGET sqlite3 libzstd liblz4)
+
 file(GLOB LVDOT_ROS_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/ros/src/*.cpp)
 add_library(lvdot_ros STATIC ${LVDOT_ROS_SOURCES})
 target_include_directories(lvdot_ros PUBLIC $<BUILD_INTERFACE:${CMAKE_CURRENT_SOURCE_DIR}/ros/include>)
@@ -41,7 +44,7 @@ target_include_directories(lvdot_ros SYSTEM PRIVATE ${LVDOT_ROS_BAG_INCLUDES})
 target_include_directories(lvdot_ros SYSTEM PUBLIC ${LVDOT_ROS_MSGS})
 target_link_libraries(lvdot_ros
   PUBLIC lvdot PkgConfig::LVDOT_ROS_SER
-  PRIVATE lvdot_options ${LVDOT_ROSBAG_STORAGE} BZip2::BZip2)
+  PRIVATE lvdot_options ${LVDOT_ROSBAG_STORAGE} BZip2::BZip2 PkgConfig::LVDOT_ROS2_LIBS yaml-cpp)
 
 # The command line reads and writes bags (`lvdot run --bag`, `lvdot sim`).
 target_link_libraries(lvdot_cli PRIVATE lvdot_ros)

@@ -5,6 +5,7 @@
 #include <filesystem>
 
 #include "bag_setup.hpp"
+#include "cdr.hpp"
 #include "image_wire.hpp"
 #include "lvdot_ros/compressed_image.hpp"
 #include "lvdot_ros/image.hpp"
@@ -30,11 +31,11 @@ enum class Role {
   kTf
 };
 
-std::unique_ptr<detail::BagSource> openSource(const std::string& path) {
+std::unique_ptr<detail::MessageSource> openSource(const std::string& path) {
   std::error_code ec;
-  if (!std::filesystem::is_regular_file(path, ec))
+  if (!std::filesystem::is_regular_file(path, ec) && !std::filesystem::is_directory(path, ec))
     throw BagError("bag '" + path + "': no such file");
-  auto source = std::make_unique<detail::BagSource>(path);
+  auto source = detail::openMessageSource(path);
   bool any = false;
   for (const TopicInfo& t : source->summary().topics) any = any || t.messages > 0;
   if (!any && !source->damage().empty())
@@ -48,12 +49,19 @@ bool sameDefinition(const detail::RawMessage& raw) {
          raw.connection->md5 == ros::message_traits::MD5Sum<M>::value();
 }
 
+// A sensor_msgs/Image read in place.
+ImageView imageOf(const detail::RawMessage& raw) {
+  const std::string& topic = raw.connection->topic;
+  if (raw.encoding == detail::Encoding::kCdr) return cdr::readImage(raw.bytes, raw.size, topic);
+  return detail::readImage(raw.bytes, raw.size, topic);
+}
+
 }  // namespace
 
 struct BagReader::Impl {
   std::string path;
   BagReaderOptions options;
-  std::unique_ptr<detail::BagSource> source;
+  std::unique_ptr<detail::MessageSource> source;
   std::vector<TopicInfo> topics;
   detail::TopicPlan plan;
   detail::BagRig rig;
@@ -91,14 +99,18 @@ SensorMessage BagReader::Impl::convert(Stream stream, const detail::RawMessage& 
       return toLidarScan(detail::decode<msg::PointCloud2>(raw), topic, options.lidar_times);
     case Role::kLivox: {
       auto it = livox.find(raw.connection);
+      const bool cdr = raw.encoding == detail::Encoding::kCdr;
+      // A ROS 2 CustomMsg is the driver's fixed layout, rewritten in ROS1's wire format.
+      const std::string& definition = cdr ? cdr::kLivoxDefinition : raw.connection->definition;
       if (it == livox.end())
-        it = livox.emplace(raw.connection, LivoxDecoder(raw.connection->definition, topic)).first;
-      return it->second.decode(raw.bytes, raw.size, options.lidar_times);
+        it = livox.emplace(raw.connection, LivoxDecoder(definition, topic)).first;
+      if (!cdr) return it->second.decode(raw.bytes, raw.size, options.lidar_times);
+      const std::vector<std::uint8_t> ros1 = cdr::livoxToRos1(raw.bytes, raw.size);
+      return it->second.decode(ros1.data(), ros1.size(), options.lidar_times);
     }
     case Role::kDepth: {
       check(sameDefinition<msg::Image>(raw));
-      DepthFrame frame =
-          toDepthFrame(detail::readImage(raw.bytes, raw.size, topic), topic, options.depth_scale);
+      DepthFrame frame = toDepthFrame(imageOf(raw), topic, options.depth_scale);
       frame.camera = stream.camera;
       return frame;
     }
@@ -111,7 +123,7 @@ SensorMessage BagReader::Impl::convert(Stream stream, const detail::RawMessage& 
     }
     case Role::kColor: {
       check(sameDefinition<msg::Image>(raw));
-      ColorImage image = toColorImage(detail::readImage(raw.bytes, raw.size, topic), topic);
+      ColorImage image = toColorImage(imageOf(raw), topic);
       image.camera = stream.camera;
       return image;
     }
@@ -170,6 +182,12 @@ void BagReader::Impl::accept(const detail::RawMessage& raw) {
       ++c.read;
     else
       ++c.late;
+  } catch (const cdr::Truncated& e) {
+    // A ROS 2 message shorter than its CDR says: the file is damaged there (a ROS1 bag's
+    // record lengths catch that before decoding). Reading stops, as at a bag's damage.
+    invalid(e.what());
+    error = source->where(raw) + ": " + raw.connection->topic + ": " + e.what();
+    ended = true;
   } catch (const std::exception& e) {  // ConversionError, a short buffer, bad_alloc
     invalid(e.what());
   }

@@ -19,7 +19,7 @@ constexpr std::size_t kTfShapeMessages = 500;
 
 // The first message of `topic`, if there is one and it decodes.
 template <typename M>
-std::optional<M> firstMessage(BagSource& source, const std::string& topic, BagRig& out) {
+std::optional<M> firstMessage(MessageSource& source, const std::string& topic, BagRig& out) {
   for (const RawMessage& raw : source.first(topic, 1)) {
     try {
       return decode<M>(raw);
@@ -31,7 +31,7 @@ std::optional<M> firstMessage(BagSource& source, const std::string& topic, BagRi
 }
 
 // Every stamped message starts with a std_msgs/Header: the frame of any of them.
-std::string firstFrame(BagSource& source, const std::string& topic, BagRig& out) {
+std::string firstFrame(MessageSource& source, const std::string& topic, BagRig& out) {
   const auto header = firstMessage<msg::Header>(source, topic, out);
   return header ? toStd(header->frame_id) : "";
 }
@@ -44,7 +44,7 @@ std::string pick(const std::string& option, const std::string& from_bag,
 }
 
 // The first /tf transforms (skipping undecodable messages, with a warning).
-std::vector<FrameTransform> readTfShape(BagSource& source, const TopicPlan& plan,
+std::vector<FrameTransform> readTfShape(MessageSource& source, const TopicPlan& plan,
                                         const std::string& topic, BagRig& out) {
   std::vector<FrameTransform> seen;
   if (!plan.tf) return seen;
@@ -59,7 +59,7 @@ std::vector<FrameTransform> readTfShape(BagSource& source, const TopicPlan& plan
   return seen;
 }
 
-void readBodyFrames(BagSource& source, const TopicPlan& plan, const BagReaderOptions& o,
+void readBodyFrames(MessageSource& source, const TopicPlan& plan, const BagReaderOptions& o,
                     const StaticTransforms& fixed, const std::vector<FrameTransform>& tf,
                     BagRig& out) {
   std::string world, body;
@@ -89,7 +89,7 @@ struct CameraRead {
 };
 
 // Intrinsics and frame name of one camera: camera_info first, else the image's frame.
-CameraRead readCamera(BagSource& source, bool has_info, const std::string& info_topic,
+CameraRead readCamera(MessageSource& source, bool has_info, const std::string& info_topic,
                       bool has_image, const std::string& image_topic, BagRig& out) {
   CameraRead read;
   if (has_info) {
@@ -107,7 +107,7 @@ CameraRead readCamera(BagSource& source, bool has_info, const std::string& info_
   return read;
 }
 
-StaticTransforms readStatic(BagSource& source, const TopicPlan& plan, const std::string& topic,
+StaticTransforms readStatic(MessageSource& source, const TopicPlan& plan, const std::string& topic,
                             BagRig& out) {
   StaticTransforms tf;
   if (!plan.tf_static) return tf;
@@ -146,7 +146,7 @@ void extrinsics(const StaticTransforms& tf, const std::string& body, const std::
 }
 
 // Intrinsics and frames of camera `i`; its extrinsics come once /tf_static is read.
-void readCameraStreams(BagSource& source, const TopicPlan& plan, const BagReaderOptions& o,
+void readCameraStreams(MessageSource& source, const TopicPlan& plan, const BagReaderOptions& o,
                        std::size_t i, BagRig& out) {
   const CameraTopics& t = o.rig.cameras[i].topics;
   const CameraPlan& p = plan.cameras[i];
@@ -180,7 +180,7 @@ void warnSharedFrames(BagRig& out) {
 
 }  // namespace
 
-BagRig readRig(BagSource& source, const TopicPlan& plan, const BagReaderOptions& o) {
+BagRig readRig(MessageSource& source, const TopicPlan& plan, const BagReaderOptions& o) {
   BagRig out;
   out.rig = o.rig.toRig();
   StaticTransforms tf = readStatic(source, plan, o.tf_static, out);

@@ -38,7 +38,7 @@ struct TopicPlan {
 
 // Throws BagError naming `path` for a missing required sensor or pose source (listing the
 // bag's topics) or a used topic of the wrong type or definition.
-TopicPlan planTopics(const BagSource& source, const BagReaderOptions& options,
+TopicPlan planTopics(const MessageSource& source, const BagReaderOptions& options,
                      const std::string& path);
 
 struct BagRig {
@@ -49,6 +49,6 @@ struct BagRig {
   std::optional<TfChain> chain;  // the world -> body chain when poses come from /tf
 };
 
-BagRig readRig(BagSource& source, const TopicPlan& plan, const BagReaderOptions& options);
+BagRig readRig(MessageSource& source, const TopicPlan& plan, const BagReaderOptions& options);
 
 }  // namespace lvdot::ros1::detail

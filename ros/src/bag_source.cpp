@@ -17,6 +17,10 @@ BagSource::BagSource(const std::string& path) : path_(path) {
 
 BagSource::~BagSource() = default;
 
+std::string BagSource::where(const RawMessage&) const {
+  return "bag '" + path_ + "'";
+}
+
 void BagSource::scanSummary() {
   summary_ = {};
   RecordScanner scanner(path_);  // BagError when it is not a bag at all

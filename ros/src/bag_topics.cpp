@@ -49,7 +49,7 @@ std::string typeOf() {
 
 class Checker {
  public:
-  Checker(const BagSource& source, const std::string& path)
+  Checker(const MessageSource& source, const std::string& path)
       : summary_(source.summary()), path_(path) {}
 
   // Whether `topic` is in the bag; throws when it is there with another type.
@@ -147,7 +147,7 @@ void planPose(const Checker& check, const BagReaderOptions& options, TopicPlan& 
 
 }  // namespace
 
-TopicPlan planTopics(const BagSource& source, const BagReaderOptions& options,
+TopicPlan planTopics(const MessageSource& source, const BagReaderOptions& options,
                      const std::string& path) {
   const Checker check(source, path);
   const TopicsConfig& t = options.topics;

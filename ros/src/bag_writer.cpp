@@ -3,19 +3,45 @@
 #include <ros/message_traits.h>
 #include <rosbag/bag.h>
 
+#include <filesystem>
 #include <map>
 
+#include "cdr_msgs.hpp"
+#include "db3_writer.hpp"
 #include "lvdot_ros/camera_info.hpp"
 #include "lvdot_ros/compressed_image.hpp"
 #include "lvdot_ros/image.hpp"
 #include "lvdot_ros/odometry.hpp"
 #include "lvdot_ros/pointcloud.hpp"
 #include "lvdot_ros/tf_static.hpp"
+#include "mcap_writer.hpp"
 
 namespace lvdot::ros1 {
 
+// One of the three formats, by the file's extension.
 struct BagWriter::Bag {
-  rosbag::Bag bag;
+  rosbag::Bag bag;                          // .bag (or any other name): ROS1
+  std::unique_ptr<mcap::Writer> mcap;       // .mcap
+  std::unique_ptr<db3::Writer> db3;         // .db3
+  std::map<std::string, std::int64_t> ids;  // ROS 2 channel or topic id, by topic
+
+  bool ros1() const { return !mcap && !db3; }
+  // A message in CDR at `stamp`, on `topic` as ROS 2 type `type` (a ROS1 name).
+  void writeCdr(const std::string& topic, const std::string& type, const ros::Time& stamp,
+                const std::vector<std::uint8_t>& bytes) {
+    auto it = ids.find(topic);
+    if (it == ids.end()) {
+      const std::string ros2 = cdr::ros2Type(type);
+      const std::int64_t id =
+          mcap ? mcap->channel(topic, ros2, cdr::ros2Definition(type)) : db3->topic(topic, ros2);
+      it = ids.emplace(topic, id).first;
+    }
+    const std::uint64_t ns = std::uint64_t{stamp.sec} * 1000000000u + stamp.nsec;
+    if (mcap)
+      mcap->write(static_cast<std::uint16_t>(it->second), ns, bytes.data(), bytes.size());
+    else
+      db3->write(it->second, ns, bytes.data(), bytes.size());
+  }
 };
 
 namespace {
@@ -92,7 +118,13 @@ BagWriter::BagWriter(const std::string& path, const SensorRig& rig, TopicsConfig
   frames_.cameras = std::move(camera_frames);
   checkDistinct(path, frames_, camera_topics_, rig_);
   try {
-    bag_->bag.open(path, rosbag::bagmode::Write);
+    const std::string ext = std::filesystem::path(path).extension().string();
+    if (ext == ".mcap")
+      bag_->mcap = std::make_unique<mcap::Writer>(path);
+    else if (ext == ".db3")
+      bag_->db3 = std::make_unique<db3::Writer>(path);
+    else
+      bag_->bag.open(path, rosbag::bagmode::Write);
   } catch (const std::exception& e) {
     throw BagError("bag '" + path + "': cannot create it: " + e.what());
   }
@@ -106,7 +138,9 @@ BagWriter::~BagWriter() {
 }
 
 void BagWriter::close() {
-  if (bag_) bag_->bag.close();
+  if (bag_ && bag_->mcap) bag_->mcap->close();
+  if (bag_ && bag_->db3) bag_->db3->close();
+  if (bag_ && bag_->ros1()) bag_->bag.close();
   bag_.reset();
 }
 
@@ -114,7 +148,11 @@ template <typename M>
 void BagWriter::put(const std::string& topic, const M& message) {
   if (!bag_) throw BagError("bag '" + path_ + "': written after close()");
   try {
-    bag_->bag.write(topic, message.header.stamp, message);
+    if (bag_->ros1())
+      bag_->bag.write(topic, message.header.stamp, message);
+    else
+      bag_->writeCdr(topic, ros::message_traits::DataType<M>::value(), message.header.stamp,
+                     cdr::write(message));
   } catch (const std::exception& e) {
     throw BagError("bag '" + path_ + "': cannot write to " + topic + ": " + e.what());
   }
@@ -126,7 +164,11 @@ void BagWriter::start(double stamp) {
   const msg::TFMessage tf = rigTransforms(rig_, frames_, stamp);
   if (!bag_) throw BagError("bag '" + path_ + "': written after close()");
   try {
-    bag_->bag.write("/tf_static", toRosTime(stamp), tf, latched<msg::TFMessage>());
+    if (bag_->ros1())
+      bag_->bag.write("/tf_static", toRosTime(stamp), tf, latched<msg::TFMessage>());
+    else
+      bag_->writeCdr("/tf_static", ros::message_traits::DataType<msg::TFMessage>::value(),
+                     toRosTime(stamp), cdr::write(tf));
   } catch (const std::exception& e) {
     throw BagError("bag '" + path_ + "': cannot write /tf_static: " + e.what());
   }

@@ -28,6 +28,8 @@ struct ImageTransport {
   ColorTransport color = ColorTransport::kRaw;
 };
 
+// The format is the file's: a name ending in .mcap gives MCAP (ROS 2 CDR messages, zstd
+// chunks, with summary), .db3 a rosbag2 sqlite3 file, anything else a ROS1 bag.
 // Each message goes out with bag time = its header stamp. Before the first one, the rig's
 // extrinsics go out once on /tf_static (latched, stamped as that first message). Camera
 // i's messages go to camera_topics[i] in camera i's frames (FrameIds::camera).
@@ -88,5 +90,10 @@ SimulationBagSummary writeSimulationBag(
     const FrameIds& frames = {}, const std::function<void(const Detections2D&)>& on_detections = {},
     const std::vector<CameraTopics>& camera_topics = RigConfig{}.cameraTopics(),
     const ImageTransport& transport = {});
+
+// Writes `folder`/metadata.yaml (rosbag2_bagfile_information) for the rosbag2 files in it
+// (.db3 or .mcap, names relative to it), with their topics, counts and time spans as read
+// back from them. Throws BagError.
+void writeRosbag2Metadata(const std::string& folder, const std::vector<std::string>& files);
 
 }  // namespace lvdot::ros1

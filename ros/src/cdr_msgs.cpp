@@ -1,0 +1,368 @@
+#include "cdr_msgs.hpp"
+
+#include <cstring>
+#include <map>
+#include <type_traits>
+
+#include "cdr.hpp"
+
+namespace lvdot::ros1::cdr {
+
+namespace {
+
+// One field list per type, for Reader and Writer alike.
+template <typename A>
+constexpr bool kReading = std::is_same_v<A, Reader>;
+
+template <typename A, typename T, std::size_t N>
+void io(A& a, boost::array<T, N>& v) {
+  a.array(v.data(), N);
+}
+
+template <typename A>
+void io(A& a, ros::Time& t) {
+  std::int32_t sec = static_cast<std::int32_t>(t.sec);
+  std::uint32_t nsec = t.nsec;
+  a(sec);
+  a(nsec);
+  if constexpr (kReading<A>) {
+    t.sec = static_cast<std::uint32_t>(sec);
+    t.nsec = nsec;
+  }
+}
+
+template <typename A>
+void io(A& a, msg::Header& m) {
+  io(a, m.stamp);
+  a(m.frame_id);
+}
+
+// A sequence of messages, each of at least `min_bytes`.
+template <typename A, typename T, typename F>
+void sequence(A& a, RosVector<T>& v, std::size_t min_bytes, F each) {
+  if constexpr (kReading<A>)
+    v.resize(a.count(min_bytes));
+  else
+    a.count(static_cast<std::uint32_t>(v.size()));
+  for (T& item : v) each(item);
+}
+
+template <typename A, typename V>
+void vec3(A& a, V& v) {
+  a(v.x);
+  a(v.y);
+  a(v.z);
+}
+
+template <typename A, typename Q>
+void quat(A& a, Q& q) {
+  a(q.x);
+  a(q.y);
+  a(q.z);
+  a(q.w);
+}
+
+template <typename A, typename P>
+void pose(A& a, P& p) {
+  vec3(a, p.position);
+  quat(a, p.orientation);
+}
+
+template <typename A>
+void io(A& a, msg::PointCloud2& m) {
+  io(a, m.header);
+  a(m.height);
+  a(m.width);
+  sequence(a, m.fields, 13, [&](msg::PointField& f) {
+    a(f.name);
+    a(f.offset);
+    a(f.datatype);
+    a(f.count);
+  });
+  a(m.is_bigendian);
+  a(m.point_step);
+  a(m.row_step);
+  a(m.data);
+  a(m.is_dense);
+}
+
+template <typename A>
+void io(A& a, msg::Image& m) {
+  io(a, m.header);
+  a(m.height);
+  a(m.width);
+  a(m.encoding);
+  a(m.is_bigendian);
+  a(m.step);
+  a(m.data);
+}
+
+template <typename A>
+void io(A& a, msg::CompressedImage& m) {
+  io(a, m.header);
+  a(m.format);
+  a(m.data);
+}
+
+template <typename A>
+void io(A& a, msg::CameraInfo& m) {
+  io(a, m.header);
+  a(m.height);
+  a(m.width);
+  a(m.distortion_model);
+  a(m.D);
+  io(a, m.K);
+  io(a, m.R);
+  io(a, m.P);
+  a(m.binning_x);
+  a(m.binning_y);
+  a(m.roi.x_offset);
+  a(m.roi.y_offset);
+  a(m.roi.height);
+  a(m.roi.width);
+  a(m.roi.do_rectify);
+}
+
+template <typename A>
+void io(A& a, msg::Odometry& m) {
+  io(a, m.header);
+  a(m.child_frame_id);
+  pose(a, m.pose.pose);
+  io(a, m.pose.covariance);
+  vec3(a, m.twist.twist.linear);
+  vec3(a, m.twist.twist.angular);
+  io(a, m.twist.covariance);
+}
+
+template <typename A>
+void io(A& a, msg::PoseStamped& m) {
+  io(a, m.header);
+  pose(a, m.pose);
+}
+
+template <typename A>
+void io(A& a, msg::TFMessage& m) {
+  sequence(a, m.transforms, 16, [&](msg::TransformStamped& t) {
+    io(a, t.header);
+    a(t.child_frame_id);
+    vec3(a, t.transform.translation);
+    quat(a, t.transform.rotation);
+  });
+}
+
+template <typename M>
+void readAll(const std::uint8_t* data, std::size_t size, M& m) {
+  Reader in(data, size);
+  io(in, m);
+}
+
+template <typename M>
+std::vector<std::uint8_t> writeAll(const M& m, bool big_endian) {
+  Writer out(big_endian);
+  io(out, const_cast<M&>(m));  // the Writer only reads the fields
+  return out.take();
+}
+
+}  // namespace
+
+void read(const std::uint8_t* d, std::size_t n, msg::Header& m) {
+  readAll(d, n, m);
+}
+void read(const std::uint8_t* d, std::size_t n, msg::PointCloud2& m) {
+  readAll(d, n, m);
+}
+void read(const std::uint8_t* d, std::size_t n, msg::Image& m) {
+  readAll(d, n, m);
+}
+void read(const std::uint8_t* d, std::size_t n, msg::CompressedImage& m) {
+  readAll(d, n, m);
+}
+void read(const std::uint8_t* d, std::size_t n, msg::CameraInfo& m) {
+  readAll(d, n, m);
+}
+void read(const std::uint8_t* d, std::size_t n, msg::Odometry& m) {
+  readAll(d, n, m);
+}
+void read(const std::uint8_t* d, std::size_t n, msg::PoseStamped& m) {
+  readAll(d, n, m);
+}
+void read(const std::uint8_t* d, std::size_t n, msg::TFMessage& m) {
+  readAll(d, n, m);
+}
+
+std::vector<std::uint8_t> write(const msg::PointCloud2& m, bool big) {
+  return writeAll(m, big);
+}
+std::vector<std::uint8_t> write(const msg::Image& m, bool big) {
+  return writeAll(m, big);
+}
+std::vector<std::uint8_t> write(const msg::CompressedImage& m, bool big) {
+  return writeAll(m, big);
+}
+std::vector<std::uint8_t> write(const msg::CameraInfo& m, bool big) {
+  return writeAll(m, big);
+}
+std::vector<std::uint8_t> write(const msg::Odometry& m, bool big) {
+  return writeAll(m, big);
+}
+std::vector<std::uint8_t> write(const msg::PoseStamped& m, bool big) {
+  return writeAll(m, big);
+}
+std::vector<std::uint8_t> write(const msg::TFMessage& m, bool big) {
+  return writeAll(m, big);
+}
+
+ImageView readImage(const std::uint8_t* data, std::size_t size, const std::string& topic) {
+  try {
+    Reader in(data, size);
+    msg::Header header;
+    io(in, header);
+    ImageView view;
+    view.stamp = toSeconds(header.stamp);
+    in(view.height);
+    in(view.width);
+    RosString encoding;
+    in(encoding);
+    view.encoding = toStd(encoding);
+    std::uint8_t big = 0;
+    in(big);
+    view.big_endian = big != 0;
+    in(view.step);
+    view.data = in.bytes(view.size);
+    return view;
+  } catch (const ConversionError& e) {
+    throw ConversionError("Image on " + topic + ": " + e.what());
+  }
+}
+
+std::vector<std::uint8_t> livoxToRos1(const std::uint8_t* data, std::size_t size) {
+  Reader in(data, size);
+  msg::Header header;
+  io(in, header);
+  std::uint64_t timebase = 0;
+  std::uint32_t point_num = 0;
+  std::uint8_t lidar_id = 0, rsvd[3] = {};
+  in(timebase);
+  in(point_num);
+  in(lidar_id);
+  in.array(rsvd, 3);
+  constexpr std::size_t kPoint = 19;  // offset_time, x, y, z, reflectivity, tag, line
+  const std::uint32_t points = in.count(kPoint - 3);
+  const std::size_t frame_size = header.frame_id.size();
+  std::vector<std::uint8_t> out(16 + frame_size + 8 + 4 + 1 + 3 + 4 + std::size_t{points} * kPoint);
+  std::size_t at = 0;
+  const auto put = [&](const void* p, std::size_t n) {
+    std::memcpy(out.data() + at, p, n);
+    at += n;
+  };
+  const std::uint32_t seq = 0, frame_length = static_cast<std::uint32_t>(frame_size);
+  put(&seq, 4);
+  put(&header.stamp.sec, 4);
+  put(&header.stamp.nsec, 4);
+  put(&frame_length, 4);
+  put(header.frame_id.data(), frame_size);
+  put(&timebase, 8);
+  put(&point_num, 4);
+  put(&lidar_id, 1);
+  put(rsvd, 3);
+  put(&points, 4);
+  for (std::uint32_t i = 0; i < points; ++i) {
+    std::uint32_t offset_time = 0;
+    float xyz[3] = {};
+    std::uint8_t tail[3] = {};
+    in(offset_time);
+    in.array(xyz, 3);
+    in.array(tail, 3);
+    put(&offset_time, 4);
+    put(xyz, 12);
+    put(tail, 3);
+  }
+  return out;
+}
+
+const char kLivoxDefinition[] =
+    "std_msgs/Header header\nuint64 timebase\nuint32 point_num\nuint8 lidar_id\n"
+    "uint8[3] rsvd\nCustomPoint[] points\n"
+    "================================================================================\n"
+    "MSG: std_msgs/Header\nuint32 seq\ntime stamp\nstring frame_id\n"
+    "================================================================================\n"
+    "MSG: livox_ros_driver2/CustomPoint\nuint32 offset_time\nfloat32 x\nfloat32 y\n"
+    "float32 z\nuint8 reflectivity\nuint8 tag\nuint8 line\n";
+
+std::string ros1Type(const std::string& type) {
+  const auto slash = type.find("/msg/");
+  if (slash == std::string::npos) return type;
+  return type.substr(0, slash) + type.substr(slash + 4);
+}
+
+std::string ros2Type(const std::string& type) {
+  const auto slash = type.find('/');
+  if (slash == std::string::npos || type.find("/msg/") != std::string::npos) return type;
+  return type.substr(0, slash) + "/msg" + type.substr(slash);
+}
+
+namespace {
+
+const std::string kRule =
+    "=================================================================="
+    "==============\n";
+
+std::string dep(const std::string& type, const std::string& fields) {
+  return kRule + "MSG: " + type + "\n" + fields;
+}
+
+const std::string kTime = dep("builtin_interfaces/Time", "int32 sec\nuint32 nanosec\n");
+const std::string kHeader =
+    dep("std_msgs/Header", "builtin_interfaces/Time stamp\nstring frame_id\n") + kTime;
+const std::string kPoint = dep("geometry_msgs/Point", "float64 x\nfloat64 y\nfloat64 z\n");
+const std::string kQuat =
+    dep("geometry_msgs/Quaternion", "float64 x 0\nfloat64 y 0\nfloat64 z 0\nfloat64 w 1\n");
+const std::string kVector = dep("geometry_msgs/Vector3", "float64 x\nfloat64 y\nfloat64 z\n");
+const std::string kPose =
+    dep("geometry_msgs/Pose", "Point position\nQuaternion orientation\n") + kPoint + kQuat;
+
+}  // namespace
+
+const std::string& ros2Definition(const std::string& type) {
+  static const std::map<std::string, std::string> definitions = {
+      {"sensor_msgs/PointCloud2",
+       "std_msgs/Header header\nuint32 height\nuint32 width\nPointField[] fields\n"
+       "bool is_bigendian\nuint32 point_step\nuint32 row_step\nuint8[] data\nbool is_dense\n" +
+           kHeader +
+           dep("sensor_msgs/PointField",
+               "uint8 INT8 = 1\nuint8 UINT8 = 2\nuint8 INT16 = 3\nuint8 UINT16 = 4\n"
+               "uint8 INT32 = 5\nuint8 UINT32 = 6\nuint8 FLOAT32 = 7\nuint8 FLOAT64 = 8\n"
+               "string name\nuint32 offset\nuint8 datatype\nuint32 count\n")},
+      {"sensor_msgs/Image",
+       "std_msgs/Header header\nuint32 height\nuint32 width\nstring encoding\n"
+       "uint8 is_bigendian\nuint32 step\nuint8[] data\n" +
+           kHeader},
+      {"sensor_msgs/CompressedImage",
+       "std_msgs/Header header\nstring format\nuint8[] data\n" + kHeader},
+      {"sensor_msgs/CameraInfo",
+       "std_msgs/Header header\nuint32 height\nuint32 width\nstring distortion_model\n"
+       "float64[] d\nfloat64[9] k\nfloat64[9] r\nfloat64[12] p\nuint32 binning_x\n"
+       "uint32 binning_y\nRegionOfInterest roi\n" +
+           kHeader +
+           dep("sensor_msgs/RegionOfInterest",
+               "uint32 x_offset\nuint32 y_offset\nuint32 height\nuint32 width\n"
+               "bool do_rectify\n")},
+      {"nav_msgs/Odometry",
+       "std_msgs/Header header\nstring child_frame_id\ngeometry_msgs/PoseWithCovariance pose\n"
+       "geometry_msgs/TwistWithCovariance twist\n" +
+           kHeader +
+           dep("geometry_msgs/PoseWithCovariance", "Pose pose\nfloat64[36] covariance\n") + kPose +
+           dep("geometry_msgs/TwistWithCovariance", "Twist twist\nfloat64[36] covariance\n") +
+           dep("geometry_msgs/Twist", "Vector3 linear\nVector3 angular\n") + kVector},
+      {"geometry_msgs/PoseStamped", "std_msgs/Header header\nPose pose\n" + kHeader + kPose},
+      {"tf2_msgs/TFMessage",
+       "geometry_msgs/TransformStamped[] transforms\n" +
+           dep("geometry_msgs/TransformStamped",
+               "std_msgs/Header header\nstring child_frame_id\nTransform transform\n") +
+           kHeader + dep("geometry_msgs/Transform", "Vector3 translation\nQuaternion rotation\n") +
+           kVector + kQuat},
+  };
+  return definitions.at(type);
+}
+
+}  // namespace lvdot::ros1::cdr

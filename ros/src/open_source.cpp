@@ -1,0 +1,19 @@
+#include <filesystem>
+
+#include "bag_source.hpp"
+#include "db3_source.hpp"
+#include "folder_source.hpp"
+#include "mcap_source.hpp"
+
+namespace lvdot::ros1::detail {
+
+std::unique_ptr<MessageSource> openMessageSource(const std::string& path) {
+  std::error_code ec;
+  if (std::filesystem::is_directory(path, ec)) return std::make_unique<FolderSource>(path);
+  const std::string ext = std::filesystem::path(path).extension().string();
+  if (ext == ".mcap") return std::make_unique<McapSource>(path);
+  if (ext == ".db3") return std::make_unique<Db3Source>(path);
+  return std::make_unique<BagSource>(path);
+}
+
+}  // namespace lvdot::ros1::detail
