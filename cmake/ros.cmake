@@ -63,7 +63,8 @@ if(LVDOT_BUILD_TESTS)
   # White-box tests of the bag parser's parts (chunk merging, memory bound).
   target_include_directories(lvdot_ros_tests PRIVATE ${CMAKE_CURRENT_SOURCE_DIR}/ros/src)
   target_link_libraries(lvdot_ros_tests PRIVATE lvdot_ros lvdot_options ${LVDOT_ROSBAG_STORAGE}
-                                                GTest::gtest GTest::gtest_main)
+                                                PkgConfig::LVDOT_ROS2_LIBS GTest::gtest
+                                                GTest::gtest_main)
   # Some tests run `lvdot run` on bags they write, as a user does.
   target_compile_definitions(lvdot_ros_tests PRIVATE LVDOT_CLI_PATH="$<TARGET_FILE:lvdot_cli>"
                                                      LVDOT_SOURCE_DIR="${CMAKE_CURRENT_SOURCE_DIR}")

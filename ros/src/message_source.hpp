@@ -101,7 +101,10 @@ template <typename M>
 M decode(const RawMessage& raw) {
   M message;
   if (raw.encoding == Encoding::kCdr) {
-    cdr::read(raw.bytes, raw.size, message);
+    if constexpr (requires(const std::uint8_t* p, M& m) { cdr::read(p, std::size_t{0}, m); })
+      cdr::read(raw.bytes, raw.size, message);
+    else
+      throw ConversionError("no CDR decoder for " + raw.connection->type);
     return message;
   }
   ros::serialization::IStream stream(const_cast<std::uint8_t*>(raw.bytes),
