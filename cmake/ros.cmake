@@ -69,6 +69,13 @@ if(LVDOT_BUILD_TESTS)
   target_compile_definitions(lvdot_ros_tests PRIVATE LVDOT_CLI_PATH="$<TARGET_FILE:lvdot_cli>"
                                                      LVDOT_SOURCE_DIR="${CMAKE_CURRENT_SOURCE_DIR}")
   add_dependencies(lvdot_ros_tests lvdot_cli)
+  # The MCAP and CDR cross-checks run the official npm implementations (tests/npm) with
+  # Node.js; without node the tests fail (scripts/install-deps installs it).
+  find_program(LVDOT_NODE node)
+  if(NOT LVDOT_NODE)
+    set(LVDOT_NODE "")
+  endif()
+  target_compile_definitions(lvdot_ros_tests PRIVATE LVDOT_NODE_PATH="${LVDOT_NODE}")
   include(GoogleTest)
   gtest_discover_tests(lvdot_ros_tests DISCOVERY_TIMEOUT 60)
 

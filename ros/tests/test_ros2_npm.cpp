@@ -1,0 +1,245 @@
+// lvdot's MCAP and CDR against the official implementations from npm (tests/npm): an MCAP
+// that @mcap/core writes, its CDR from @foxglove/rosmsg2-serialization, decodes here to
+// the values it was given; an MCAP lvdot writes is read by @mcap/core (indexed and as a
+// stream with CRCs checked) and decoded by rosmsg2-serialization without error. Needs
+// Node.js and `npm ci` in tests/npm (scripts/install-deps): without them the tests fail.
+#include <gtest/gtest.h>
+
+#include <filesystem>
+#include <fstream>
+#include <nlohmann/json.hpp>
+
+#include "../../tests/cli_fixtures.hpp"
+#include "bag_variants.hpp"
+#include "mcap_source.hpp"
+#include "ros2_fixtures.hpp"
+
+namespace lvdot::ros1::testing {
+
+namespace {
+
+using nlohmann::json;
+
+const std::string kNpm = std::string(LVDOT_SOURCE_DIR) + "/tests/npm";
+
+// Runs a script of tests/npm with node; fails the test when node or the packages are missing.
+lvdot::test::Result node(const std::string& args) {
+  const std::string cmd = std::string(LVDOT_NODE_PATH) + " " + kNpm + "/" + args + " 2>&1";
+  std::unique_ptr<FILE, int (*)(FILE*)> pipe(popen(cmd.c_str(), "r"), pclose);
+  std::string out;
+  char buf[4096];
+  while (pipe && fgets(buf, sizeof buf, pipe.get())) out += buf;
+  const int status = pclose(pipe.release());
+  return {WEXITSTATUS(status), out};
+}
+
+bool ready() {
+  if (std::string(LVDOT_NODE_PATH).empty()) {
+    ADD_FAILURE() << "node (Node.js) not found at configure time: run scripts/install-deps";
+    return false;
+  }
+  if (!std::filesystem::is_directory(kNpm + "/node_modules/@mcap/core")) {
+    ADD_FAILURE() << kNpm << "/node_modules missing: run scripts/install-deps (npm ci there)";
+    return false;
+  }
+  return true;
+}
+
+json toJson(const ros::Time& t) {
+  return {{"sec", t.sec}, {"nanosec", t.nsec}};
+}
+json toJson(const msg::Header& h) {
+  return {{"stamp", toJson(h.stamp)}, {"frame_id", toStd(h.frame_id)}};
+}
+template <typename V>
+json xyz(const V& v) {
+  return {{"x", v.x}, {"y", v.y}, {"z", v.z}};
+}
+template <typename Q>
+json xyzw(const Q& q) {
+  return {{"x", q.x}, {"y", q.y}, {"z", q.z}, {"w", q.w}};
+}
+template <typename C>
+json list(const C& c) {
+  json out = json::array();
+  for (const auto& v : c) out.push_back(v);
+  return out;
+}
+
+// A decoded message in the shape rosmsg2-serialization gives it (ROS 2 field names).
+json decoded(const detail::RawMessage& raw) {
+  const std::string& type = raw.connection->type;
+  if (type == "nav_msgs/Odometry") {
+    const auto m = detail::decode<msg::Odometry>(raw);
+    return {{"header", toJson(m.header)},
+            {"child_frame_id", toStd(m.child_frame_id)},
+            {"pose",
+             {{"pose",
+               {{"position", xyz(m.pose.pose.position)},
+                {"orientation", xyzw(m.pose.pose.orientation)}}},
+              {"covariance", list(m.pose.covariance)}}},
+            {"twist",
+             {{"twist",
+               {{"linear", xyz(m.twist.twist.linear)}, {"angular", xyz(m.twist.twist.angular)}}},
+              {"covariance", list(m.twist.covariance)}}}};
+  }
+  if (type == "geometry_msgs/PoseStamped") {
+    const auto m = detail::decode<msg::PoseStamped>(raw);
+    return {
+        {"header", toJson(m.header)},
+        {"pose", {{"position", xyz(m.pose.position)}, {"orientation", xyzw(m.pose.orientation)}}}};
+  }
+  if (type == "sensor_msgs/PointCloud2") {
+    const auto m = detail::decode<msg::PointCloud2>(raw);
+    json fields = json::array();
+    for (const auto& f : m.fields)
+      fields.push_back({{"name", toStd(f.name)},
+                        {"offset", f.offset},
+                        {"datatype", f.datatype},
+                        {"count", f.count}});
+    return {{"header", toJson(m.header)},
+            {"height", m.height},
+            {"width", m.width},
+            {"fields", fields},
+            {"is_bigendian", m.is_bigendian != 0},
+            {"point_step", m.point_step},
+            {"row_step", m.row_step},
+            {"data", list(m.data)},
+            {"is_dense", m.is_dense != 0}};
+  }
+  if (type == "sensor_msgs/Image") {
+    const auto m = detail::decode<msg::Image>(raw);
+    // The in-place reader `lvdot run` uses agrees with the full decode.
+    const ImageView view = cdr::readImage(raw.bytes, raw.size, raw.connection->topic);
+    EXPECT_EQ(std::vector<std::uint8_t>(view.data, view.data + view.size),
+              std::vector<std::uint8_t>(m.data.begin(), m.data.end()));
+    return {{"header", toJson(m.header)},
+            {"height", m.height},
+            {"width", m.width},
+            {"encoding", toStd(m.encoding)},
+            {"is_bigendian", m.is_bigendian},
+            {"step", m.step},
+            {"data", list(m.data)}};
+  }
+  if (type == "sensor_msgs/CompressedImage") {
+    const auto m = detail::decode<msg::CompressedImage>(raw);
+    return {{"header", toJson(m.header)}, {"format", toStd(m.format)}, {"data", list(m.data)}};
+  }
+  if (type == "sensor_msgs/CameraInfo") {
+    const auto m = detail::decode<msg::CameraInfo>(raw);
+    return {{"header", toJson(m.header)},
+            {"height", m.height},
+            {"width", m.width},
+            {"distortion_model", toStd(m.distortion_model)},
+            {"d", list(m.D)},
+            {"k", list(m.K)},
+            {"r", list(m.R)},
+            {"p", list(m.P)},
+            {"binning_x", m.binning_x},
+            {"binning_y", m.binning_y},
+            {"roi",
+             {{"x_offset", m.roi.x_offset},
+              {"y_offset", m.roi.y_offset},
+              {"height", m.roi.height},
+              {"width", m.roi.width},
+              {"do_rectify", m.roi.do_rectify != 0}}}};
+  }
+  if (type == "tf2_msgs/TFMessage") {
+    const auto m = detail::decode<msg::TFMessage>(raw);
+    json transforms = json::array();
+    for (const auto& t : m.transforms)
+      transforms.push_back({{"header", toJson(t.header)},
+                            {"child_frame_id", toStd(t.child_frame_id)},
+                            {"transform",
+                             {{"translation", xyz(t.transform.translation)},
+                              {"rotation", xyzw(t.transform.rotation)}}}});
+    return {{"transforms", transforms}};
+  }
+  if (type == "livox_ros_driver2/CustomMsg") {
+    // As `lvdot run` reads it: rewritten in ROS1's wire format, then deserialized.
+    std::vector<std::uint8_t> ros1 = cdr::livoxToRos1(raw.bytes, raw.size);
+    livox::CustomMsg2 m;
+    ros::serialization::IStream in(ros1.data(), static_cast<std::uint32_t>(ros1.size()));
+    ros::serialization::deserialize(in, m);
+    json points = json::array();
+    for (const livox::CustomPoint& p : m.points)
+      points.push_back({{"offset_time", p.offset_time},
+                        {"x", p.x},
+                        {"y", p.y},
+                        {"z", p.z},
+                        {"reflectivity", p.reflectivity},
+                        {"tag", p.tag},
+                        {"line", p.line}});
+    return {{"header", toJson(m.header)}, {"timebase", std::to_string(m.timebase)},
+            {"point_num", m.point_num},   {"lidar_id", m.lidar_id},
+            {"rsvd", list(m.rsvd)},       {"points", points}};
+  }
+  return {{"unknown type", type}};
+}
+
+}  // namespace
+
+TEST(Ros2Npm, McapWrittenByMcapCoreDecodesToTheValuesItWasGiven) {
+  if (!ready()) return;
+  TempDir dir;
+  const lvdot::test::Result w =
+      node("write_mcap.mjs " + dir.file("js.mcap") + " " + dir.file("js.json"));
+  ASSERT_EQ(w.code, 0) << w.output;
+  std::ifstream in(dir.file("js.json"));
+  const json expected = json::parse(in);
+  std::map<std::string, std::vector<json>> by_topic;  // in the order written
+  for (const json& m : expected) by_topic[m["topic"]].push_back(m["message"]);
+  detail::McapSource source(dir.file("js.mcap"));
+  EXPECT_TRUE(source.indexed());
+  std::vector<std::string> topics;
+  for (const TopicInfo& t : source.summary().topics) {
+    topics.push_back(t.topic);
+    EXPECT_EQ(t.messages, by_topic[t.topic].size()) << t.topic;
+  }
+  EXPECT_EQ(topics.size(), 8u);
+  source.stream(topics);
+  std::map<std::string, std::size_t> seen;
+  std::size_t total = 0;
+  while (const auto raw = source.next()) {
+    const std::string& topic = raw->connection->topic;
+    const std::vector<json>& want = by_topic[topic];
+    ASSERT_LT(seen[topic], want.size()) << topic;
+    EXPECT_EQ(decoded(*raw), want[seen[topic]++]) << topic;
+    ++total;
+  }
+  EXPECT_EQ(total, expected.size());
+}
+
+TEST(Ros2Npm, McapWrittenByLvdotIsReadAndDecodedByMcapCore) {
+  if (!ready()) return;
+  TempDir dir;
+  sim::SimOptions options;
+  options.duration = 1.0;
+  const SimulatedRun run = simulate(sim::Simulator("office", 2, sim::defaultRig(), options));
+  writeBag(dir.file("scene.bag"), run, false);
+  writeBag(dir.file("zstd.mcap"), run, false);  // as `lvdot sim --format mcap` writes it
+  Ros2Copy lz4;
+  lz4.mcap.compression = mcap::Compression::kLz4;
+  copyToRos2(dir.file("scene.bag"), dir.file("lz4.mcap"), lz4);
+  for (const char* name : {"zstd.mcap", "lz4.mcap"}) {
+    SCOPED_TRACE(name);
+    const lvdot::test::Result r = node("read_mcap.mjs " + dir.file(name));
+    ASSERT_EQ(r.code, 0) << r.output;
+    const json read = json::parse(r.output);
+    detail::McapSource source(dir.file(name));
+    ASSERT_EQ(read.size(), source.summary().topics.size()) << r.output.substr(0, 2000);
+    for (const TopicInfo& t : source.summary().topics) {
+      ASSERT_TRUE(read.contains(t.topic)) << t.topic;
+      EXPECT_EQ(read[t.topic]["messages"], t.messages) << t.topic;
+      EXPECT_EQ(read[t.topic]["type"], cdr::ros2Type(t.type)) << t.topic;
+    }
+    // The first odometry and /tf_static as both decode them.
+    for (const char* topic : {"/odom", "/tf_static", "/camera/depth/camera_info"}) {
+      const auto first = source.first(topic, 1);
+      ASSERT_EQ(first.size(), 1u);
+      EXPECT_EQ(decoded(first.front()), read[topic]["first"]) << topic;
+    }
+  }
+}
+
+}  // namespace lvdot::ros1::testing
