@@ -35,7 +35,7 @@ foreach(found LVDOT_ROS_SER_FOUND LVDOT_ROSBAG_STORAGE BZIP2_FOUND LVDOT_ROS_MSG
 endforeach()
 
 # ROS 2 bags (rosbag2 sqlite3, MCAP with zstd or lz4 chunks) are read without ROS 2.
-pkg_check_modules(LVDOT_ROS2_LIBS REQUIRED IMPORTED_TARGET sqlite3 libzstd liblz4)
+pkg_check_modules(LVDOT_ROS2_LIBS REQUIRED IMPORTED_TARGET sqlite3 libzstd liblz4 zlib)
 
 file(GLOB LVDOT_ROS_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/ros/src/*.cpp)
 add_library(lvdot_ros STATIC ${LVDOT_ROS_SOURCES})
@@ -51,7 +51,8 @@ target_link_libraries(lvdot_cli PRIVATE lvdot_ros)
 
 if(LVDOT_BUILD_BENCH)
   # Reading and decoding bags (`lvdot run`'s prefetch thread).
-  add_executable(lvdot_ros_bench ${CMAKE_CURRENT_SOURCE_DIR}/ros/bench/bench_bag_read.cpp)
+  add_executable(lvdot_ros_bench ${CMAKE_CURRENT_SOURCE_DIR}/ros/bench/bench_bag_read.cpp
+                                 ${CMAKE_CURRENT_SOURCE_DIR}/ros/bench/bench_mcap_read.cpp)
   target_link_libraries(lvdot_ros_bench PRIVATE lvdot_ros lvdot_options benchmark::benchmark)
 endif()
 

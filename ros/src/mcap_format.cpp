@@ -1,9 +1,10 @@
 #include "mcap_format.hpp"
 
 #include <lz4frame.h>
+#include <zlib.h>
 #include <zstd.h>
 
-#include <array>
+#include <algorithm>
 #include <memory>
 
 namespace lvdot::ros1::mcap {
@@ -119,67 +120,72 @@ MessageHeader readMessage(Fields f) {
 
 namespace {
 
-std::vector<std::uint8_t> unzstd(const ChunkHeader& c) {
-  std::vector<std::uint8_t> out(c.uncompressed_size);
-  const std::size_t n = ZSTD_decompress(out.data(), out.size(), c.records, c.records_size);
-  if (ZSTD_isError(n))
-    throw FormatError(std::string("zstd chunk does not decompress: ") + ZSTD_getErrorName(n));
-  if (n != out.size())
-    throw FormatError("zstd chunk decompresses to " + std::to_string(n) +
-                      " bytes, its header says " + std::to_string(out.size()));
-  return out;
+// A buffer of `n` bytes, not zeroed (the decompression fills it).
+std::shared_ptr<std::uint8_t[]> buffer(std::uint64_t n) {
+  return std::shared_ptr<std::uint8_t[]>(new std::uint8_t[std::max<std::uint64_t>(n, 1)]);
 }
 
-std::vector<std::uint8_t> unlz4(const ChunkHeader& c) {
+void unzstd(const ChunkHeader& c, std::uint8_t* out) {
+  const std::size_t n = ZSTD_decompress(out, c.uncompressed_size, c.records, c.records_size);
+  if (ZSTD_isError(n))
+    throw FormatError(std::string("zstd chunk does not decompress: ") + ZSTD_getErrorName(n));
+  if (n != c.uncompressed_size)
+    throw FormatError("zstd chunk decompresses to " + std::to_string(n) +
+                      " bytes, its header says " + std::to_string(c.uncompressed_size));
+}
+
+void unlz4(const ChunkHeader& c, std::uint8_t* out) {
   LZ4F_dctx* raw = nullptr;
   if (LZ4F_isError(LZ4F_createDecompressionContext(&raw, LZ4F_VERSION)))
     throw FormatError("lz4: cannot create a decompression context");
   std::unique_ptr<LZ4F_dctx, decltype(&LZ4F_freeDecompressionContext)> ctx(
       raw, LZ4F_freeDecompressionContext);
-  std::vector<std::uint8_t> out(c.uncompressed_size);
+  const std::size_t size = c.uncompressed_size;
   std::size_t in_pos = 0, out_pos = 0;
   while (in_pos < c.records_size) {
-    std::size_t in_n = c.records_size - in_pos, out_n = out.size() - out_pos;
-    const std::size_t hint = LZ4F_decompress(ctx.get(), out.data() + out_pos, &out_n,
-                                             c.records + in_pos, &in_n, nullptr);
+    std::size_t in_n = c.records_size - in_pos, out_n = size - out_pos;
+    const std::size_t hint =
+        LZ4F_decompress(ctx.get(), out + out_pos, &out_n, c.records + in_pos, &in_n, nullptr);
     if (LZ4F_isError(hint))
       throw FormatError(std::string("lz4 chunk does not decompress: ") + LZ4F_getErrorName(hint));
     in_pos += in_n;
     out_pos += out_n;
     if (hint == 0) break;  // the frame's end
     if (in_n == 0 && out_n == 0)
-      throw FormatError("lz4 chunk decompresses to more than its header's " +
-                        std::to_string(out.size()) + " bytes");
+      throw FormatError("lz4 chunk decompresses to more than its header's " + std::to_string(size) +
+                        " bytes");
   }
-  if (out_pos != out.size() || in_pos != c.records_size)
+  if (out_pos != size || in_pos != c.records_size)
     throw FormatError("lz4 chunk decompresses to " + std::to_string(out_pos) +
-                      " bytes, its header says " + std::to_string(out.size()));
-  return out;
+                      " bytes, its header says " + std::to_string(size));
 }
 
 }  // namespace
 
-std::vector<std::uint8_t> decompress(const ChunkHeader& c) {
+std::shared_ptr<std::uint8_t[]> decompress(const ChunkHeader& c) {
   constexpr std::uint64_t kMax = std::uint64_t{1} << 32;  // 4 GB: no real chunk is larger
   if (c.uncompressed_size > kMax)
     throw FormatError("chunk claims " + std::to_string(c.uncompressed_size) +
                       " bytes uncompressed");
-  std::vector<std::uint8_t> out;
+  if (c.compression.empty() && c.records_size != c.uncompressed_size)
+    throw FormatError("uncompressed chunk of " + std::to_string(c.records_size) +
+                      " bytes, its header says " + std::to_string(c.uncompressed_size));
+  if (!c.compression.empty() && c.compression != "zstd" && c.compression != "lz4")
+    throw FormatError("chunk compressed with '" + c.compression +
+                      "' (lvdot reads zstd, lz4 and uncompressed chunks)");
+  std::shared_ptr<std::uint8_t[]> out = buffer(c.uncompressed_size);
   if (c.compression.empty()) {
-    if (c.records_size != c.uncompressed_size)
-      throw FormatError("uncompressed chunk of " + std::to_string(c.records_size) +
-                        " bytes, its header says " + std::to_string(c.uncompressed_size));
-    out.assign(c.records, c.records + c.records_size);
+    std::copy_n(c.records, c.records_size, out.get());
   } else if (c.compression == "zstd") {
-    out = unzstd(c);
+    unzstd(c, out.get());
   } else if (c.compression == "lz4") {
-    out = unlz4(c);
+    unlz4(c, out.get());
   } else {
     throw FormatError("chunk compressed with '" + c.compression +
                       "' (lvdot reads zstd, lz4 and uncompressed chunks)");
   }
   if (c.crc != 0) {
-    const std::uint32_t crc = crc32(out.data(), out.size());
+    const std::uint32_t crc = crc32(out.get(), c.uncompressed_size);
     if (crc != c.crc)
       throw FormatError("chunk CRC mismatch (its header says " + std::to_string(c.crc) +
                         ", its records give " + std::to_string(crc) + ")");
@@ -188,18 +194,15 @@ std::vector<std::uint8_t> decompress(const ChunkHeader& c) {
 }
 
 std::uint32_t crc32(const std::uint8_t* p, std::size_t n, std::uint32_t crc) {
-  static const std::array<std::uint32_t, 256> table = [] {
-    std::array<std::uint32_t, 256> t{};
-    for (std::uint32_t i = 0; i < 256; ++i) {
-      std::uint32_t c = i;
-      for (int k = 0; k < 8; ++k) c = (c & 1) ? 0xEDB88320u ^ (c >> 1) : c >> 1;
-      t[i] = c;
-    }
-    return t;
-  }();
-  crc = ~crc;
-  for (std::size_t i = 0; i < n; ++i) crc = table[(crc ^ p[i]) & 0xFF] ^ (crc >> 8);
-  return ~crc;
+  // zlib's: several times faster than a byte table, which made the CRC the cost of reading.
+  constexpr std::size_t kStep = 1u << 30;  // zlib takes a uInt length
+  while (n > 0) {
+    const std::size_t k = std::min(n, kStep);
+    crc = static_cast<std::uint32_t>(::crc32(crc, p, static_cast<uInt>(k)));
+    p += k;
+    n -= k;
+  }
+  return crc;
 }
 
 }  // namespace lvdot::ros1::mcap

@@ -5,6 +5,7 @@
 // not at all), which a summary section after the data indexes.
 #include <cstdint>
 #include <map>
+#include <memory>
 #include <stdexcept>
 #include <string>
 #include <vector>
@@ -108,7 +109,8 @@ MessageHeader readMessage(Fields f);
 
 // A chunk's records decompressed ("", "zstd", "lz4") and checked against its CRC (when
 // not 0). Throws FormatError saying what is wrong.
-std::vector<std::uint8_t> decompress(const ChunkHeader& chunk);
+// The buffer is shared: messages handed out point into it.
+std::shared_ptr<std::uint8_t[]> decompress(const ChunkHeader& chunk);
 
 // CRC-32 (ISO-HDLC, as zlib's), continued from `crc`.
 std::uint32_t crc32(const std::uint8_t* p, std::size_t n, std::uint32_t crc = 0);

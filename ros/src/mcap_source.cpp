@@ -72,8 +72,8 @@ std::string McapSource::where(const RawMessage& raw) const {
   return "mcap '" + path_ + "': Chunk record at byte " + std::to_string(raw.position);
 }
 
-std::vector<std::uint8_t> McapSource::record(std::uint64_t pos, std::uint8_t& op,
-                                             std::uint64_t& length) {
+std::unique_ptr<std::uint8_t[]> McapSource::record(std::uint64_t pos, std::uint8_t& op,
+                                                   std::uint64_t& length) {
   std::uint8_t head[9] = {};
   if (pos > file_size_ || file_size_ - pos < 9 ||
       ::pread(fd_, head, 9, static_cast<off_t>(pos)) != 9)
@@ -86,11 +86,12 @@ std::vector<std::uint8_t> McapSource::record(std::uint64_t pos, std::uint8_t& op
     throw mcap::FormatError(std::string(opName(op)) + " record of " + std::to_string(length) +
                             " bytes runs past the end of the file (" + std::to_string(file_size_) +
                             " bytes)");
-  std::vector<std::uint8_t> content(length);
+  // Not zeroed: read over at once.
+  std::unique_ptr<std::uint8_t[]> content(new std::uint8_t[std::max<std::uint64_t>(length, 1)]);
   std::size_t done = 0;
   while (done < length) {
     const ssize_t n =
-        ::pread(fd_, content.data() + done, length - done, static_cast<off_t>(pos + 9 + done));
+        ::pread(fd_, content.get() + done, length - done, static_cast<off_t>(pos + 9 + done));
     if (n <= 0) throw mcap::FormatError("read error");
     done += static_cast<std::size_t>(n);
   }
@@ -197,15 +198,12 @@ void McapSource::finishSummary(const std::map<std::uint16_t, std::uint64_t>& cou
 McapSource::Chunk McapSource::loadChunk(std::uint64_t pos) {
   std::uint8_t op = 0;
   std::uint64_t length = 0;
-  const std::vector<std::uint8_t> content = record(pos, op, length);
+  const std::unique_ptr<std::uint8_t[]> content = record(pos, op, length);
   if (op != mcap::kChunk)
     throw mcap::FormatError(std::string("expected a Chunk record, found opcode ") +
                             std::to_string(op));
-  const mcap::ChunkHeader header = mcap::readChunk(mcap::Fields(content.data(), length, "Chunk"));
-  std::vector<std::uint8_t> records = mcap::decompress(header);
-  std::shared_ptr<std::uint8_t[]> buffer(new std::uint8_t[records.size()]);
-  std::copy(records.begin(), records.end(), buffer.get());
-  return {buffer, records.size()};
+  const mcap::ChunkHeader header = mcap::readChunk(mcap::Fields(content.get(), length, "Chunk"));
+  return {mcap::decompress(header), static_cast<std::size_t>(header.uncompressed_size)};
 }
 
 template <typename F>
@@ -252,8 +250,8 @@ void McapSource::scan() {
     std::uint8_t op = 0;
     std::uint64_t length = 0;
     try {
-      const std::vector<std::uint8_t> content = record(pos, op, length);
-      const mcap::Fields fields(content.data(), length, opName(op));
+      const std::unique_ptr<std::uint8_t[]> content = record(pos, op, length);
+      const mcap::Fields fields(content.get(), length, opName(op));
       if (op == mcap::kDataEnd || op == mcap::kFooter) break;
       if (op == mcap::kSchema) addSchema(mcap::readSchema(fields));
       if (op == mcap::kChannel) addChannel(mcap::readChannel(fields), pos);
@@ -261,11 +259,8 @@ void McapSource::scan() {
         throw mcap::FormatError("a Message record outside a chunk (lvdot reads chunked MCAP)");
       if (op == mcap::kChunk) {
         const mcap::ChunkHeader header = mcap::readChunk(fields);
-        Chunk chunk{};
-        std::vector<std::uint8_t> records = mcap::decompress(header);
-        std::shared_ptr<std::uint8_t[]> buffer(new std::uint8_t[records.size()]);
-        std::copy(records.begin(), records.end(), buffer.get());
-        chunk = {buffer, records.size()};
+        const Chunk chunk{mcap::decompress(header),
+                          static_cast<std::size_t>(header.uncompressed_size)};
         ChunkSpan span{pos, 0, 0};
         bool first = true;
         eachMessage(chunk, pos, [&](const Connection&, const mcap::MessageHeader& m) {

@@ -41,7 +41,8 @@ class McapSource : public MessageSource {
     std::size_t size = 0;
   };
   // One record's content at `pos` (opcode and length checked against the file).
-  std::vector<std::uint8_t> record(std::uint64_t pos, std::uint8_t& op, std::uint64_t& length);
+  std::unique_ptr<std::uint8_t[]> record(std::uint64_t pos, std::uint8_t& op,
+                                         std::uint64_t& length);
   bool readSummary();
   void scan();
   void addSchema(const mcap::Schema& schema);
