@@ -14,8 +14,9 @@ namespace lvdot::ros1::detail {
 
 namespace {
 
+// Seconds (as secondsOf gives them) back to the nanosecond they came from.
 std::uint64_t ns(double seconds) {
-  return static_cast<std::uint64_t>(std::llround(seconds * 1e9));
+  return toRosTime(seconds).toNSec();
 }
 
 }  // namespace
