@@ -125,6 +125,14 @@ void Db3Source::readCounts() {
   }
 }
 
+const Connection& Db3Source::topicOf(std::int64_t row, std::int64_t topic) const {
+  const auto it = topics_.find(topic);
+  if (it == topics_.end())
+    throw BagError("db3 '" + path_ + "': table messages, row id " + std::to_string(row) +
+                   ": topic id " + std::to_string(topic) + ", which table topics lacks");
+  return it->second;
+}
+
 RawMessage Db3Source::fetch(const Key& key) {
   sqlite3_reset(blob_);
   sqlite3_bind_int64(blob_, 1, static_cast<sqlite3_int64>(key.order.order));
@@ -150,7 +158,7 @@ std::vector<RawMessage> Db3Source::first(const std::string& topic, std::size_t m
   sqlite3_bind_int64(s.s, 2, static_cast<sqlite3_int64>(max));
   std::vector<Key> keys;
   while (sqlite3_step(s.s) == SQLITE_ROW) {
-    const Connection& c = topics_.at(sqlite3_column_int64(s.s, 1));
+    const Connection& c = topicOf(sqlite3_column_int64(s.s, 0), sqlite3_column_int64(s.s, 1));
     keys.push_back({{static_cast<std::uint64_t>(sqlite3_column_int64(s.s, 2)), &c.topic,
                      static_cast<std::uint64_t>(sqlite3_column_int64(s.s, 0))},
                     &c});
@@ -173,7 +181,7 @@ void Db3Source::stream(const std::vector<std::string>& topics) {
     fail("cannot read table messages");
   int rc = 0;
   while ((rc = sqlite3_step(s.s)) == SQLITE_ROW) {
-    const Connection& c = topics_.at(sqlite3_column_int64(s.s, 1));
+    const Connection& c = topicOf(sqlite3_column_int64(s.s, 0), sqlite3_column_int64(s.s, 1));
     if (!wanted.count(c.topic)) continue;
     keys_.push_back({{static_cast<std::uint64_t>(sqlite3_column_int64(s.s, 2)), &c.topic,
                       static_cast<std::uint64_t>(sqlite3_column_int64(s.s, 0))},

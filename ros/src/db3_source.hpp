@@ -36,6 +36,7 @@ class Db3Source : public MessageSource {
   void readTopics();
   void readCounts();
   RawMessage fetch(const Key& key);
+  const Connection& topicOf(std::int64_t row, std::int64_t topic) const;  // checked
   [[noreturn]] void fail(const std::string& what) const;
 
   std::string path_;

@@ -288,4 +288,34 @@ TEST_F(Ros2Damage, RandomlyDamagedMcapFilesErrOrReadNeverCrash) {
   }
 }
 
+TEST_F(Ros2Damage, RandomlyDamagedDb3FilesErrOrReadNeverCrash) {
+  SimulatedRun small = *run_;
+  std::erase_if(small.messages, [&](const SensorMessage& m) {
+    return stampOf(m) > stampOf(run_->messages.front()) + 0.3;
+  });
+  writeBag(dir_.file("clean.db3"), small, false);
+  std::ifstream in(dir_.file("clean.db3"), std::ios::binary);
+  const std::vector<char> clean((std::istreambuf_iterator<char>(in)), {});
+  std::mt19937 rng(5);
+  int errors = 0;
+  for (int trial = 0; trial < 60; ++trial) {
+    std::vector<char> b = clean;
+    const int flips = 1 + static_cast<int>(rng() % 16);
+    for (int k = 0; k < flips; ++k) b[rng() % b.size()] = static_cast<char>(rng());
+    if (trial % 4 == 0) b.resize(rng() % b.size());
+    const std::string path = dir_.file("fuzz.db3");
+    std::ofstream(path, std::ios::binary).write(b.data(), static_cast<std::streamsize>(b.size()));
+    try {
+      BagReader reader(path);
+      std::string error;
+      readAll(reader, &error);
+      errors += error.empty() ? 0 : 1;
+    } catch (const BagError& e) {
+      ++errors;
+      expectHas(e.what(), path);
+    }
+  }
+  EXPECT_GT(errors, 0);  // the damage was seen, at least some of the time
+}
+
 }  // namespace lvdot::ros1::testing
