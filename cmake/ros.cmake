@@ -53,7 +53,10 @@ if(LVDOT_BUILD_BENCH)
   # Reading and decoding bags (`lvdot run`'s prefetch thread).
   add_executable(lvdot_ros_bench ${CMAKE_CURRENT_SOURCE_DIR}/ros/bench/bench_bag_read.cpp
                                  ${CMAKE_CURRENT_SOURCE_DIR}/ros/bench/bench_mcap_read.cpp)
-  target_link_libraries(lvdot_ros_bench PRIVATE lvdot_ros lvdot_options benchmark::benchmark)
+  # It writes compressed ROS1 bags with rosbag directly.
+  target_include_directories(lvdot_ros_bench SYSTEM PRIVATE ${LVDOT_ROS_BAG_INCLUDES})
+  target_link_libraries(lvdot_ros_bench PRIVATE lvdot_ros lvdot_options benchmark::benchmark
+                                                ${LVDOT_ROSBAG_STORAGE})
 endif()
 
 if(LVDOT_BUILD_TESTS)

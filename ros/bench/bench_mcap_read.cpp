@@ -1,8 +1,11 @@
-// Reading the same content as bench_bag_read.cpp's ROS1 bag from MCAP (ROS 2 CDR messages,
+// Reading the same content as bench_bag_read.cpp's ROS1 bag (uncompressed, and with lz4
+// or bz2 chunks) from MCAP (ROS 2 CDR messages,
 // zstd chunks, as `lvdot sim --format mcap` writes it) and from a rosbag2 .db3, as `lvdot
 // run` does. Bytes processed are the ROS1 bag's size for all three, so MB/s compare the
 // time to read one content; file_MB gives each file's own size.
 #include <benchmark/benchmark.h>
+#include <rosbag/bag.h>
+#include <rosbag/view.h>
 
 #include <filesystem>
 #include <string>
@@ -26,8 +29,25 @@ std::string officeScene(const std::string& name) {
   return file;
 }
 
+// The ROS1 bag again with its chunks compressed (as `rosbag record --lz4` or `-j` write it).
+std::string compressedBag(const std::string& name, rosbag::compression::CompressionType type) {
+  const std::string plain = officeScene("office_4s_content.bag");
+  const std::string file = (std::filesystem::path(plain).parent_path() / name).string();
+  if (std::filesystem::exists(file)) return file;
+  rosbag::Bag in(plain, rosbag::bagmode::Read);
+  rosbag::Bag out(file, rosbag::bagmode::Write);
+  out.setCompression(type);
+  for (const rosbag::MessageInstance& m : rosbag::View(in))
+    out.write(m.getTopic(), m.getTime(), m, m.getConnectionHeader());
+  out.close();
+  return file;
+}
+
 void read(benchmark::State& state, const std::string& name) {
-  const std::string path = officeScene(name);
+  const std::string path =
+      name == "office_4s_lz4.bag"   ? compressedBag(name, rosbag::compression::LZ4)
+      : name == "office_4s_bz2.bag" ? compressedBag(name, rosbag::compression::BZ2)
+                                    : officeScene(name);
   const auto content =
       static_cast<std::int64_t>(std::filesystem::file_size(officeScene("office_4s_content.bag")));
   long messages = 0;
@@ -47,6 +67,12 @@ void read(benchmark::State& state, const std::string& name) {
 void BM_ReadSameContentBag(benchmark::State& state) {
   read(state, "office_4s_content.bag");
 }
+void BM_ReadSameContentBagLz4(benchmark::State& state) {
+  read(state, "office_4s_lz4.bag");
+}
+void BM_ReadSameContentBagBz2(benchmark::State& state) {
+  read(state, "office_4s_bz2.bag");
+}
 void BM_ReadSameContentMcapZstd(benchmark::State& state) {
   read(state, "office_4s.mcap");
 }
@@ -54,6 +80,8 @@ void BM_ReadSameContentDb3(benchmark::State& state) {
   read(state, "office_4s.db3");
 }
 BENCHMARK(BM_ReadSameContentBag)->Unit(benchmark::kMillisecond)->MinTime(2.0);
+BENCHMARK(BM_ReadSameContentBagLz4)->Unit(benchmark::kMillisecond)->MinTime(2.0);
+BENCHMARK(BM_ReadSameContentBagBz2)->Unit(benchmark::kMillisecond)->MinTime(2.0);
 BENCHMARK(BM_ReadSameContentMcapZstd)->Unit(benchmark::kMillisecond)->MinTime(2.0);
 BENCHMARK(BM_ReadSameContentDb3)->Unit(benchmark::kMillisecond)->MinTime(2.0);
 
