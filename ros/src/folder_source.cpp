@@ -39,13 +39,17 @@ FolderSource::FolderSource(const std::string& path) : path_(path) {
     throw BagError(where + "metadata.yaml: " + e.what());
   }
   if (names.empty()) throw BagError(where + "metadata.yaml lists no file (relative_file_paths)");
-  for (const std::string& name : names) {
+  for (const std::string& listed : names) {
+    // Early rosbag2 versions listed the files with the folder's name in front.
+    std::string name = listed;
+    if (!std::filesystem::exists(std::filesystem::path(path) / name))
+      name = std::filesystem::path(listed).filename().string();
     const std::string file = (std::filesystem::path(path) / name).string();
     const std::string ext = std::filesystem::path(name).extension().string();
     if (ext != ".db3" && ext != ".mcap")
       throw BagError(where + "file '" + name + "' is neither .db3 nor .mcap");
     if (!std::filesystem::is_regular_file(file))
-      throw BagError(where + "metadata.yaml lists '" + name + "', which is not there");
+      throw BagError(where + "metadata.yaml lists '" + listed + "', which is not there");
     files_.push_back(openMessageSource(file));
   }
   std::map<std::string, std::size_t> index;

@@ -149,4 +149,39 @@ TEST_F(Ros2Formats, FolderOfTwoFilesReadsAsOne) {
   EXPECT_EQ(split.counts.at("/tf_static").unused, 2);
 }
 
+TEST_F(Ros2Formats, FolderProblemsAreErrorsNamingTheFolder) {
+  const std::string folder = dir_.file("bag2");
+  std::filesystem::create_directories(folder);
+  const auto error = [&] {
+    try {
+      BagReader reader(folder);
+    } catch (const BagError& e) {
+      return std::string(e.what());
+    }
+    return std::string();
+  };
+  EXPECT_NE(error().find("rosbag2 folder '" + folder + "': no metadata.yaml"), std::string::npos)
+      << error();
+  writeBag(folder + "/bag2_0.db3", *run_, false);
+  writeRosbag2Metadata(folder, {"bag2_0.db3"});
+  std::filesystem::remove(folder + "/bag2_0.db3");
+  EXPECT_NE(error().find("lists 'bag2_0.db3', which is not there"), std::string::npos) << error();
+  std::ofstream(folder + "/metadata.yaml")
+      << "rosbag2_bagfile_information:\n  compression_format: zstd\n  relative_file_paths: "
+         "[bag2_0.db3.zstd]\n";
+  EXPECT_NE(error().find("compressed with 'zstd'"), std::string::npos) << error();
+}
+
+TEST_F(Ros2Formats, FolderListingItsFilesUnderTheFolderNameReads) {
+  // Early rosbag2 wrote relative_file_paths as "bag/bag_0.db3".
+  const std::string folder = dir_.file("old");
+  std::filesystem::create_directories(folder);
+  writeBag(folder + "/old_0.db3", *run_, false);
+  std::ofstream(folder + "/metadata.yaml")
+      << "rosbag2_bagfile_information:\n  version: 3\n  storage_identifier: sqlite3\n"
+         "  relative_file_paths:\n    - old/old_0.db3\n";
+  BagReader reader(folder);
+  EXPECT_EQ(readAll(reader).total, static_cast<long>(run_->messages.size()));
+}
+
 }  // namespace lvdot::ros1::testing
