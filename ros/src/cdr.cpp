@@ -4,7 +4,14 @@ namespace lvdot::ros1::cdr {
 
 namespace {
 constexpr std::size_t kHeader = 4;  // the encapsulation header
+
+bool machineIsLittleEndian() {
+  const std::uint16_t probe = 1;
+  unsigned char first = 0;
+  std::memcpy(&first, &probe, 1);
+  return first == 1;
 }
+}  // namespace
 
 Reader::Reader(const std::uint8_t* data, std::size_t size) : p_(data), n_(size) {
   if (size < kHeader)
@@ -15,10 +22,7 @@ Reader::Reader(const std::uint8_t* data, std::size_t size) : p_(data), n_(size) 
                           std::to_string(data[1]) +
                           ", expected plain CDR (0/0 big endian, 0/1 little endian)");
   const bool little = data[1] == 1;
-  const std::uint16_t probe = 1;
-  unsigned char first = 0;
-  std::memcpy(&first, &probe, 1);
-  swap_ = little != (first == 1);
+  swap_ = little != machineIsLittleEndian();
   p_ += kHeader;
   n_ -= kHeader;
 }
@@ -61,7 +65,7 @@ const std::uint8_t* Reader::bytes(std::size_t& n) {
   return take(n);
 }
 
-Writer::Writer(bool big_endian) : big_(big_endian) {
+Writer::Writer(bool big_endian) : swap_(big_endian == machineIsLittleEndian()) {
   out_ = {0, static_cast<std::uint8_t>(big_endian ? 0 : 1), 0, 0};
 }
 

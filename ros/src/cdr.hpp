@@ -71,7 +71,7 @@ class Reader {
   bool swap_ = false;
 };
 
-// Writes little endian, or big endian (for tests of readers).
+// Writes little endian (as ROS 2 on every common machine), or big endian.
 class Writer {
  public:
   explicit Writer(bool big_endian = false);
@@ -80,7 +80,7 @@ class Writer {
   std::enable_if_t<std::is_arithmetic_v<T>> operator()(const T& v) {
     align(sizeof(T));
     T w = v;
-    if (big_) {
+    if (swap_) {
       unsigned char b[sizeof(T)];
       std::memcpy(b, &w, sizeof(T));
       for (std::size_t i = 0; i < sizeof(T) / 2; ++i) std::swap(b[i], b[sizeof(T) - 1 - i]);
@@ -97,7 +97,7 @@ class Writer {
   template <typename T>
   std::enable_if_t<std::is_arithmetic_v<T>> array(const T* v, std::size_t n) {
     if (n == 0) return;
-    if (!big_ || sizeof(T) == 1) {
+    if (!swap_ || sizeof(T) == 1) {
       align(sizeof(T));
       put(v, n * sizeof(T));
       return;
@@ -116,7 +116,7 @@ class Writer {
   void put(const void* p, std::size_t n);
 
   std::vector<std::uint8_t> out_;
-  bool big_;
+  bool swap_;  // the byte order written is not the machine's
 };
 
 }  // namespace lvdot::ros1::cdr

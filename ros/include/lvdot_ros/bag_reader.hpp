@@ -1,5 +1,6 @@
 #pragma once
-// Reads a ROS1 bag (docs/formats.md §1) as lvdot sensor messages in header-stamp order, with
+// Reads a ROS1 bag, an MCAP file, a rosbag2 .db3 or a rosbag2 folder (docs/formats.md §1;
+// ROS 2 messages in CDR, no ROS 2 needed) as lvdot sensor messages in header-stamp order, with
 // the rig (intrinsics from camera_info, extrinsics from /tf_static, the configuration
 // for what the bag lacks) known before the first message. No ROS master is needed.
 #include <map>
