@@ -92,8 +92,9 @@ class MessageSource {
   virtual std::string where(const RawMessage& raw) const = 0;
 };
 
-// The source for `path` by what it is: a folder (rosbag2: metadata.yaml and its files), a
-// file ending in .mcap or .db3, else a ROS1 bag. Throws BagError naming the file.
+// The source for `path` by what it is: a folder (rosbag2: metadata.yaml and its files) or
+// its metadata.yaml, a file ending in .mcap or .db3, else a ROS1 bag. Throws BagError
+// naming the file.
 std::unique_ptr<MessageSource> openMessageSource(const std::string& path);
 
 // ROS deserialization of a message of type M, or CDR's; throws on data too short for it.

@@ -182,6 +182,8 @@ TEST_F(Ros2Formats, FolderListingItsFilesUnderTheFolderNameReads) {
          "  relative_file_paths:\n    - old/old_0.db3\n";
   BagReader reader(folder);
   EXPECT_EQ(readAll(reader).total, static_cast<long>(run_->messages.size()));
+  BagReader by_yaml(folder + "/metadata.yaml");  // the folder named by its metadata.yaml
+  EXPECT_EQ(readAll(by_yaml).total, static_cast<long>(run_->messages.size()));
 }
 
 }  // namespace lvdot::ros1::testing
