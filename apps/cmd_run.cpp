@@ -19,6 +19,7 @@
 #include "prefetch.hpp"
 #include "progress.hpp"
 #include "run_det3d.hpp"
+#include "run_outputs.hpp"
 
 namespace lvdot::cli {
 
@@ -100,7 +101,8 @@ int runBag(const RunOptions& o) {
   if (o.fixed) config.pipeline.pose_source = "static";
   const Mode mode = parseMode(o.mode);
   const bool replay_2d = !o.det2d.empty();
-  ros1::BagReader reader(o.bag, readerOptions(config, mode, replay_2d));
+  const bool sinks_on = !o.video.empty() || !o.record.empty();
+  ros1::BagReader reader(o.bag, withImages(readerOptions(config, mode, replay_2d), sinks_on));
   config.rig.update(reader.rig());
   // Output frames are in the world the poses were given in.
   config.pipeline.world_frame = reader.frames().world;
@@ -118,9 +120,11 @@ int runBag(const RunOptions& o) {
   std::filesystem::create_directories(o.out);
   TracksWriter tracks(o.out + "/tracks.jsonl");
   Pipeline pipeline(config, mode, colorDetector(config, reader, replay_2d, mode));
+  RunSinks sinks = makeRunSinks(o.video, o.record, config, reader, o.fixed);
   BagRun run;
   const auto take = [&](const std::vector<ObstacleFrame>& frames) {
     for (const ObstacleFrame& f : frames) tracks.write(f);
+    sinks.frames(frames, pipeline.last());
     run.frames += static_cast<long>(frames.size());
   };
   const auto wall_start = std::chrono::steady_clock::now();
@@ -151,6 +155,7 @@ int runBag(const RunOptions& o) {
       while (next_2d < det2d.frames.size() && det2d.frames[next_2d].stamp <= stamp)
         take(pipeline.process(det2d.frames[next_2d++]));
       spans.add(*msg);
+      sinks.message(*msg, item->second);
       try {
         take(pipeline.process(*msg));
         for (const std::string& note : pipeline.takeNotes())
@@ -172,6 +177,11 @@ int runBag(const RunOptions& o) {
   }
   while (next_2d < det2d.frames.size()) take(pipeline.process(det2d.frames[next_2d++]));
   take(pipeline.flush());
+  try {
+    sinks.finish();
+  } catch (const std::exception& e) {  // a video or results bag that could not be written
+    if (run.error.empty()) run.error = e.what();
+  }
   progress.finish();
   warnSkipped(reader, pipeline.counters(), std::cerr);
   warnSync(pipeline.sync(), std::cerr);
@@ -247,10 +257,18 @@ Command addRunCommand(CLI::App& app) {
       ->capture_default_str()
       ->check(CLI::IsMember({"lvdot", "ab3dmot"}));
   app.add_option("--out", o->out, "output folder")->capture_default_str();
+  app.add_option("--video", o->video,
+                 "also write a video (.mp4): the camera with the tracked boxes beside the "
+                 "bird's-eye view");
+  app.add_option("--record", o->record,
+                 "also write the results as a ROS1 bag (.bag): cloud, obstacles, markers, "
+                 "image with boxes, tf");
   app.add_flag("--static", o->fixed,
                "the sensors do not move: the body pose is pipeline.static_pose (identity) at "
                "every stamp, no odometry needed");
   return [o] {
+    if (!o->det3d.empty() && (!o->video.empty() || !o->record.empty()))
+      throw std::invalid_argument("run: --video and --record need --bag, not --det3d");
     if (!o->det3d.empty()) return runDet3d(*o);
     if (o->bag.empty()) throw std::invalid_argument("run: give --bag FILE or --det3d FILE");
     return runBag(*o);

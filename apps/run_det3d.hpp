@@ -6,6 +6,7 @@ namespace lvdot::cli {
 
 struct RunOptions {
   std::string bag, config, det2d, det3d;
+  std::string video, record;  // --video FILE, --record FILE (bag runs only)
   std::string mode = "fused";
   std::string out = "lvdot-run";
   bool fixed = false;  // --static: the sensors do not move

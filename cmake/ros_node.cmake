@@ -55,6 +55,15 @@ target_include_directories(lvdot_msgs SYSTEM INTERFACE ${LVDOT_MSGS_GEN} ${LVDOT
                            ${LVDOT_DIAG_MSGS})
 add_dependencies(lvdot_msgs lvdot_msgs_generate)
 
+# The results as ROS messages (ros/results/): obstacles, markers and the results bag of
+# `lvdot run --record`; shared by the node and the command line, no roscpp.
+file(GLOB LVDOT_RESULTS_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/ros/results/*.cpp)
+add_library(lvdot_ros_results STATIC ${LVDOT_RESULTS_SOURCES})
+add_dependencies(lvdot_ros_results lvdot_msgs_generate)
+target_include_directories(lvdot_ros_results PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/ros/results)
+target_link_libraries(lvdot_ros_results PUBLIC lvdot_ros lvdot_msgs PRIVATE lvdot_options)
+target_link_libraries(lvdot_cli PRIVATE lvdot_ros_results)
+
 # The node's parts (everything in ros/node/ but the main program), shared with the tests
 # and the listener.
 file(GLOB LVDOT_NODE_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/ros/node/*.cpp)
@@ -62,7 +71,7 @@ list(REMOVE_ITEM LVDOT_NODE_SOURCES ${CMAKE_CURRENT_SOURCE_DIR}/ros/node/lvdot_n
 add_library(lvdot_node_core STATIC ${LVDOT_NODE_SOURCES})
 add_dependencies(lvdot_node_core lvdot_msgs_generate)
 target_include_directories(lvdot_node_core PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/ros/node)
-target_link_libraries(lvdot_node_core PUBLIC lvdot_ros lvdot_msgs PkgConfig::LVDOT_ROSCPP
+target_link_libraries(lvdot_node_core PUBLIC lvdot_ros_results PkgConfig::LVDOT_ROSCPP
                                       PRIVATE lvdot_options)
 
 add_executable(lvdot_node ${CMAKE_CURRENT_SOURCE_DIR}/ros/node/lvdot_node.cpp)

@@ -1,23 +1,15 @@
 #pragma once
-// The node's message types, usable from C++20: lvdot_msgs (generated into the build tree by
-// cmake/ros_node.cmake), visualization_msgs and diagnostic_msgs, instantiated with
-// lvdot::ros1::Allocator as in lvdot_ros/msgs.hpp. Never use the generated typedefs
-// (lvdot_msgs::ObstacleArray …).
+// The node's message types, usable from C++20: the results' (result_msgs.hpp), the service
+// and diagnostic_msgs, instantiated with lvdot::ros1::Allocator as in lvdot_ros/msgs.hpp.
+// Never use the generated typedefs (lvdot_msgs::ObstacleArray …).
 #include <diagnostic_msgs/DiagnosticArray.h>
 #include <lvdot_msgs/GetDynamicObstacles.h>
-#include <lvdot_msgs/Obstacle.h>
-#include <lvdot_msgs/ObstacleArray.h>
-#include <visualization_msgs/MarkerArray.h>
 
-#include "lvdot_ros/msgs.hpp"
+#include "result_msgs.hpp"
 
 namespace lvdot::ros1::msg {
-using Obstacle = lvdot_msgs::Obstacle_<A>;
-using ObstacleArray = lvdot_msgs::ObstacleArray_<A>;
 using GetDynamicObstaclesRequest = lvdot_msgs::GetDynamicObstaclesRequest_<A>;
 using GetDynamicObstaclesResponse = lvdot_msgs::GetDynamicObstaclesResponse_<A>;
-using Marker = visualization_msgs::Marker_<A>;
-using MarkerArray = visualization_msgs::MarkerArray_<A>;
 using DiagnosticArray = diagnostic_msgs::DiagnosticArray_<A>;
 using DiagnosticStatus = diagnostic_msgs::DiagnosticStatus_<A>;
 using KeyValue = diagnostic_msgs::KeyValue_<A>;

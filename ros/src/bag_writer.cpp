@@ -16,6 +16,37 @@
 #include "lvdot_ros/tf_static.hpp"
 #include "mcap_writer.hpp"
 
+// A message rosbag writes as it is: the bytes and type of a SerializedMessage.
+namespace ros::message_traits {
+template <>
+struct MD5Sum<lvdot::ros1::SerializedMessage> {
+  static const char* value(const lvdot::ros1::SerializedMessage& m) { return m.md5sum.c_str(); }
+};
+template <>
+struct DataType<lvdot::ros1::SerializedMessage> {
+  static const char* value(const lvdot::ros1::SerializedMessage& m) { return m.datatype.c_str(); }
+};
+template <>
+struct Definition<lvdot::ros1::SerializedMessage> {
+  static const char* value(const lvdot::ros1::SerializedMessage& m) { return m.definition.c_str(); }
+};
+}  // namespace ros::message_traits
+
+namespace ros::serialization {
+template <>
+struct Serializer<lvdot::ros1::SerializedMessage> {
+  template <typename Stream>
+  static void write(Stream& stream, const lvdot::ros1::SerializedMessage& m) {
+    if (!m.bytes.empty())
+      std::memcpy(stream.advance(static_cast<std::uint32_t>(m.bytes.size())), m.bytes.data(),
+                  m.bytes.size());
+  }
+  static std::uint32_t serializedLength(const lvdot::ros1::SerializedMessage& m) {
+    return static_cast<std::uint32_t>(m.bytes.size());
+  }
+};
+}  // namespace ros::serialization
+
 namespace lvdot::ros1 {
 
 // One of the three formats, by the file's extension.
@@ -173,6 +204,24 @@ void BagWriter::start(double stamp) {
     throw BagError("bag '" + path_ + "': cannot write /tf_static: " + e.what());
   }
   started_ = true;
+  ++messages_;
+}
+
+void BagWriter::write(const std::string& topic, double stamp, const SerializedMessage& message) {
+  try {
+    start(stamp);
+    if (!bag_) throw BagError("bag '" + path_ + "': written after close()");
+    if (!bag_->ros1())
+      throw BagError("bag '" + path_ + "': " + topic +
+                     ": a ROS1-serialized message goes only to a ROS1 bag");
+    bag_->bag.write(topic, toRosTime(stamp, topic + " stamp"), message);
+  } catch (const ConversionError& e) {
+    throw BagError("bag '" + path_ + "': " + e.what());
+  } catch (const BagError&) {
+    throw;
+  } catch (const std::exception& e) {
+    throw BagError("bag '" + path_ + "': cannot write to " + topic + ": " + e.what());
+  }
   ++messages_;
 }
 

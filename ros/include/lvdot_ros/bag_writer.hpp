@@ -1,9 +1,11 @@
 #pragma once
 // Writes lvdot sensor messages into a ROS1 bag on the topics of docs/formats.md §1, and a whole
 // simulation run that way (`lvdot sim`).
+#include <cstdint>
 #include <functional>
 #include <memory>
 #include <string>
+#include <vector>
 
 #include "lvdot/config.hpp"
 #include "lvdot/core/messages.hpp"
@@ -28,6 +30,24 @@ struct ImageTransport {
   ColorTransport color = ColorTransport::kRaw;
 };
 
+// A message of any type, serialized, with its type's name, MD5 sum and definition.
+struct SerializedMessage {
+  std::string datatype, md5sum, definition;
+  std::vector<std::uint8_t> bytes;
+};
+
+template <typename M>
+SerializedMessage serializeMessage(const M& message) {
+  namespace traits = ros::message_traits;
+  SerializedMessage out{
+      traits::DataType<M>::value(), traits::MD5Sum<M>::value(), traits::Definition<M>::value(), {}};
+  out.bytes.resize(ros::serialization::serializationLength(message));
+  ros::serialization::OStream stream(out.bytes.data(),
+                                     static_cast<std::uint32_t>(out.bytes.size()));
+  ros::serialization::serialize(stream, message);
+  return out;
+}
+
 // The format is the file's: a name ending in .mcap gives MCAP (ROS 2 CDR messages, zstd
 // chunks, with summary), .db3 a rosbag2 sqlite3 file, anything else a ROS1 bag.
 // Each message goes out with bag time = its header stamp. Before the first one, the rig's
@@ -48,6 +68,9 @@ class BagWriter {
   // returns false for Detections2D, which have no place in the bag. Throws BagError for a message
   // that cannot be written (a stamp ≤ 0, a wrong image type …).
   bool write(const SensorMessage& message);
+  // Any other message (lvdot's results: lvdot_msgs, visualization_msgs, images) at bag
+  // time `stamp` on `topic`. Throws BagError.
+  void write(const std::string& topic, double stamp, const SerializedMessage& message);
   // A color camera_info alone: the simulator has color frames but no color images.
   void writeColorInfo(double stamp, int camera = 0);
   // Writes the index and closes the file; later writes throw.

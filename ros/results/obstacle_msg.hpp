@@ -1,7 +1,7 @@
 #pragma once
 // lvdot::ObstacleFrame ↔ lvdot_msgs/ObstacleArray (docs/formats.md §4 as a message).
 #include "lvdot/core/types.hpp"
-#include "node_msgs.hpp"
+#include "result_msgs.hpp"
 
 namespace lvdot::ros1 {
 

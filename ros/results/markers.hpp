@@ -7,7 +7,7 @@
 #include <vector>
 
 #include "lvdot/core/types.hpp"
-#include "node_msgs.hpp"
+#include "result_msgs.hpp"
 
 namespace lvdot::ros1 {
 

@@ -1,0 +1,49 @@
+#include "run_outputs.hpp"
+
+#include <filesystem>
+#include <stdexcept>
+
+#include "lvdot/io/result_recorder.hpp"
+#include "result_bag.hpp"
+#include "video_writer.hpp"
+
+namespace lvdot::cli {
+
+ros1::BagReaderOptions withImages(ros1::BagReaderOptions options, bool images) {
+  if (!images) return options;
+  if (options.depth == ros1::Use::kIgnore) options.depth = ros1::Use::kIfPresent;
+  if (options.color == ros1::Use::kIgnore) options.color = ros1::Use::kIfPresent;
+  return options;
+}
+
+RunSinks makeRunSinks(const std::string& video, const std::string& record, const Config& config,
+                      const ros1::BagReader& reader, bool fixed) {
+  RunSinks sinks;
+  if (video.empty() && record.empty()) return sinks;
+  CameraShotsConfig shots;
+  shots.camera = 0;
+  shots.color = !reader.rig().cameras.empty() && reader.hasColor(0);
+  shots.images = !reader.rig().cameras.empty() && (shots.color || reader.hasDepth());
+  shots.max_pose_gap = config.pipeline.max_pose_gap;
+  if (fixed) shots.fixed_body = Pose(config.pipeline.static_pose);
+  if (!video.empty()) {
+    VideoOptions o;
+    o.path = video;
+    o.shots = shots;
+    o.frame.max_depth = config.depth.max_depth;
+    sinks.add(makeVideoSink(o, reader.rig()));
+  }
+  if (!record.empty()) {
+    if (std::filesystem::path(record).extension() != ".bag")
+      throw std::invalid_argument("--record " + record + ": give a .bag file (ROS1)");
+    RecorderConfig r;
+    r.shots = shots;
+    r.max_depth = config.depth.max_depth;
+    sinks.add(makeResultRecorder(
+        ros1::makeResultBag(record, reader.rig(), config.topics, reader.frames()), r,
+        reader.rig()));
+  }
+  return sinks;
+}
+
+}  // namespace lvdot::cli

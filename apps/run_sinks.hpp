@@ -1,0 +1,42 @@
+#pragma once
+// The sinks of `lvdot run` and `lvdot demo` (--video, --record): each input message and
+// output frame goes to every one, the tracks never come back from them.
+#include <memory>
+#include <string>
+#include <vector>
+
+#include "lvdot/io/result_sink.hpp"
+#include "lvdot/pipeline/pipeline_state.hpp"
+
+namespace lvdot::cli {
+
+class RunSinks {
+ public:
+  void add(std::unique_ptr<ResultSink> sink) { sinks_.push_back(std::move(sink)); }
+  bool empty() const { return sinks_.empty(); }
+
+  void message(const SensorMessage& message, double progress) {
+    for (auto& s : sinks_)
+      if (s->takes(message)) s->message(message, progress);
+  }
+  // Frames just out of the pipeline; `last` its newest tick (whose cloud they are drawn with).
+  void frames(const std::vector<ObstacleFrame>& frames, const FrameSnapshot& last) {
+    if (sinks_.empty() || frames.empty()) return;
+    if (!cloud_ || last.stamp != cloud_stamp_) {  // shared by the sinks, copied once a tick
+      cloud_ = std::make_shared<const Cloud>(last.cloud);
+      cloud_stamp_ = last.stamp;
+    }
+    for (const ObstacleFrame& f : frames)
+      for (auto& s : sinks_) s->frame(f, cloud_);
+  }
+  void finish() {
+    for (auto& s : sinks_) s->finish();
+  }
+
+ private:
+  std::vector<std::unique_ptr<ResultSink>> sinks_;
+  std::shared_ptr<const Cloud> cloud_;
+  double cloud_stamp_ = -1.0;
+};
+
+}  // namespace lvdot::cli
