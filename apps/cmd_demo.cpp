@@ -16,6 +16,7 @@
 #include "lvdot/viz/bev.hpp"
 #include "lvdot/viz/depth_debug.hpp"
 #include "scenario_run.hpp"
+#include "video_writer.hpp"
 
 namespace lvdot::cli {
 
@@ -30,7 +31,25 @@ struct DemoOptions {
   double duration = 20.0;
   bool debug_images = false;
   bool ablation = false;
+  std::string video;  // --video FILE
+  int video_height = VideoConfig{}.height;
 };
+
+// --video: the primary camera's depth frames (the simulator renders no color images), or
+// in LiDAR mode one frame per output frame.
+RunSinks demoSinks(const DemoOptions& o, const Config& config, Mode mode) {
+  RunSinks sinks;
+  if (o.video.empty()) return sinks;
+  VideoOptions v;
+  v.path = o.video;
+  v.frame.height = o.video_height;
+  v.frame.max_depth = config.depth.max_depth;
+  v.shots.images = mode != Mode::kLidar && !config.rig.cameras.empty();
+  v.shots.max_pose_gap = config.pipeline.max_pose_gap;
+  v.title = o.scenario + " seed " + std::to_string(o.seed) + ": ";
+  sinks.add(makeVideoSink(v, config.rig.toRig()));
+  return sinks;
+}
 
 std::vector<Box3> structureOf(const sim::World& world) {
   std::vector<Box3> out;
@@ -72,8 +91,10 @@ int runDemo(const DemoOptions& o) {
   if (o.debug_images) config.udepth.keep_map = true;
   std::filesystem::create_directories(o.out);
   TracksWriter tracks(o.out + "/tracks.jsonl");
-  const ScenarioRun run = runScenario(config, o.scenario, o.seed, mode, o.duration,
-                                      [&](const ObstacleFrame& f) { tracks.write(f); });
+  RunSinks sinks = demoSinks(o, config, mode);
+  const ScenarioRun run = runScenario(
+      config, o.scenario, o.seed, mode, o.duration,
+      [&](const ObstacleFrame& f) { tracks.write(f); }, &sinks);
   const std::vector<TruthFrame>& truth = run.truth;
   writeTruth(o.out + "/truth.json", truth, run.meta);
   writeJsonFile(o.out + "/timing.json", toJson(run.timings));
@@ -125,7 +146,7 @@ int runDemo(const DemoOptions& o) {
             << "Accuracy against whole-object truth (" << truth.size() << " frames)\n"
             << formatTable(metrics) << "\n"
             << "wrote " << o.out << "/{tracks.jsonl, truth.json, timing.json, metrics.json, bev.png"
-            << debug_note << "}\n";
+            << debug_note << "}" << (o.video.empty() ? "" : " and " + o.video) << "\n";
   return 0;
 }
 
@@ -144,6 +165,12 @@ Command addDemoCommand(CLI::App& app) {
                "also write depth_boxes.png and udepth.png (camera modes)");
   app.add_flag("--ablation", o->ablation,
                "run camera, lidar and fused modes on the scenario and compare them");
+  app.add_option("--video", o->video,
+                 "also write a video (.mp4): the depth camera with the tracked boxes beside "
+                 "the bird's-eye view");
+  app.add_option("--video-height", o->video_height, "height of the video's panels (px)")
+      ->capture_default_str()
+      ->check(CLI::Range(120, 1080));
   app.add_option("--duration", o->duration, "seconds to simulate")
       ->capture_default_str()
       ->check(CLI::Range(0.5, 3600.0));

@@ -120,7 +120,7 @@ int runBag(const RunOptions& o) {
   std::filesystem::create_directories(o.out);
   TracksWriter tracks(o.out + "/tracks.jsonl");
   Pipeline pipeline(config, mode, colorDetector(config, reader, replay_2d, mode));
-  RunSinks sinks = makeRunSinks(o.video, o.record, config, reader, o.fixed);
+  RunSinks sinks = makeRunSinks(o.video, o.video_height, o.record, config, reader, o.fixed);
   BagRun run;
   const auto take = [&](const std::vector<ObstacleFrame>& frames) {
     for (const ObstacleFrame& f : frames) tracks.write(f);
@@ -260,6 +260,9 @@ Command addRunCommand(CLI::App& app) {
   app.add_option("--video", o->video,
                  "also write a video (.mp4): the camera with the tracked boxes beside the "
                  "bird's-eye view");
+  app.add_option("--video-height", o->video_height, "height of the video's panels (px)")
+      ->capture_default_str()
+      ->check(CLI::Range(120, 1080));
   app.add_option("--record", o->record,
                  "also write the results as a ROS1 bag (.bag): cloud, obstacles, markers, "
                  "image with boxes, tf");

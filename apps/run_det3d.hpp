@@ -7,6 +7,7 @@ namespace lvdot::cli {
 struct RunOptions {
   std::string bag, config, det2d, det3d;
   std::string video, record;  // --video FILE, --record FILE (bag runs only)
+  int video_height = 240;     // --video-height PX
   std::string mode = "fused";
   std::string out = "lvdot-run";
   bool fixed = false;  // --static: the sensors do not move

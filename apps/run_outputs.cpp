@@ -16,8 +16,8 @@ ros1::BagReaderOptions withImages(ros1::BagReaderOptions options, bool images) {
   return options;
 }
 
-RunSinks makeRunSinks(const std::string& video, const std::string& record, const Config& config,
-                      const ros1::BagReader& reader, bool fixed) {
+RunSinks makeRunSinks(const std::string& video, int video_height, const std::string& record,
+                      const Config& config, const ros1::BagReader& reader, bool fixed) {
   RunSinks sinks;
   if (video.empty() && record.empty()) return sinks;
   CameraShotsConfig shots;
@@ -31,6 +31,7 @@ RunSinks makeRunSinks(const std::string& video, const std::string& record, const
     o.path = video;
     o.shots = shots;
     o.frame.max_depth = config.depth.max_depth;
+    o.frame.height = video_height;
     sinks.add(makeVideoSink(o, reader.rig()));
   }
   if (!record.empty()) {

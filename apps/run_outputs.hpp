@@ -16,7 +16,7 @@ ros1::BagReaderOptions withImages(ros1::BagReaderOptions options, bool images);
 // empty). The primary camera's color images are drawn into when the bag has them, else its
 // depth frames. Throws std::runtime_error or ros1::BagError naming a file that cannot be
 // created, and std::invalid_argument for a record file that is not a .bag.
-RunSinks makeRunSinks(const std::string& video, const std::string& record, const Config& config,
-                      const ros1::BagReader& reader, bool fixed);
+RunSinks makeRunSinks(const std::string& video, int video_height, const std::string& record,
+                      const Config& config, const ros1::BagReader& reader, bool fixed);
 
 }  // namespace lvdot::cli

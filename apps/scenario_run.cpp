@@ -6,7 +6,8 @@ namespace lvdot::cli {
 
 ScenarioRun runScenario(const Config& config, const std::string& scenario, std::uint64_t seed,
                         Mode mode, double duration,
-                        const std::function<void(const ObstacleFrame&)>& on_frame) {
+                        const std::function<void(const ObstacleFrame&)>& on_frame,
+                        RunSinks* sinks) {
   sim::SimOptions options;
   options.duration = duration;
   options.depth.enabled = mode != Mode::kLidar;
@@ -16,6 +17,7 @@ ScenarioRun runScenario(const Config& config, const std::string& scenario, std::
   ScenarioRun run;
   const double picture_stamp = options.start_stamp + 0.5 * duration;
   const auto take = [&](std::vector<ObstacleFrame> out) {
+    if (sinks) sinks->frames(out, pipeline.last());
     for (ObstacleFrame& f : out) {
       if (on_frame) on_frame(f);
       if (run.picture.stamp < picture_stamp && pipeline.last().stamp == f.stamp)
@@ -23,8 +25,12 @@ ScenarioRun runScenario(const Config& config, const std::string& scenario, std::
       run.frames.push_back(std::move(f));
     }
   };
-  while (auto msg = simulator.next()) take(pipeline.process(*msg));
+  while (auto msg = simulator.next()) {
+    if (sinks) sinks->message(*msg, (stampOf(*msg) - options.start_stamp) / duration);
+    take(pipeline.process(*msg));
+  }
   take(pipeline.flush());
+  if (sinks) sinks->finish();
   run.truth = simulator.truth();
   run.meta = simulator.meta();
   run.timings = pipeline.timings();

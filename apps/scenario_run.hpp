@@ -8,6 +8,7 @@
 #include "lvdot/config.hpp"
 #include "lvdot/pipeline/pipeline.hpp"
 #include "lvdot/sim/simulator.hpp"
+#include "run_sinks.hpp"
 
 namespace lvdot::cli {
 
@@ -23,9 +24,11 @@ struct ScenarioRun {
 };
 
 // Simulates `scenario` with `seed` for `duration` seconds and tracks it in `mode`; each
-// output frame is also handed to `on_frame` as it is produced (may be empty).
+// output frame is also handed to `on_frame` as it is produced (may be empty), and the
+// messages and frames to `sinks` (may be null; finished here).
 ScenarioRun runScenario(const Config& config, const std::string& scenario, std::uint64_t seed,
                         Mode mode, double duration,
-                        const std::function<void(const ObstacleFrame&)>& on_frame = {});
+                        const std::function<void(const ObstacleFrame&)>& on_frame = {},
+                        RunSinks* sinks = nullptr);
 
 }  // namespace lvdot::cli

@@ -58,7 +58,6 @@ cv::Mat bevPanel(const VideoScene& scene, const VideoConfig& config) {
   if (scene.cloud) bev.cloud = *scene.cloud;
   bev.obstacles = scene.obstacles;
   bev.robot = scene.world_from_body;
-  bev.title = scene.title;
   // renderBev adds a 30 px margin on each side: aim its square at the panel's size.
   const int side = panelHeight(config);
   const double ppm = std::max(1.0, (side - 60.0) / (2.0 * config.bev_range));
@@ -75,8 +74,9 @@ cv::Mat cameraPicture(const cv::Mat& image, double max_depth) {
   cv::Mat scaled;  // 0 (near) … 255 (max_depth and beyond)
   image.convertTo(scaled, CV_8UC1, 255.0 / std::max(max_depth, 1e-3));
   cv::Mat picture;
-  cv::applyColorMap(255 - scaled, picture, cv::COLORMAP_JET);  // jet: 255 red, 0 blue
-  picture.setTo(cv::Scalar(0, 0, 0), image <= 0.0f);           // no return; NaN compares false
+  // Bone (near white, far dark blue-grey): the red and blue boxes stand out on it.
+  cv::applyColorMap(255 - scaled, picture, cv::COLORMAP_BONE);
+  picture.setTo(cv::Scalar(0, 0, 0), image <= 0.0f);  // no return; NaN compares false
   picture.setTo(cv::Scalar(0, 0, 0), image != image);
   return picture;
 }
@@ -95,8 +95,10 @@ cv::Mat renderVideoFrame(const VideoScene& scene, const VideoConfig& config) {
   const int bar_top = panelHeight(config);
   const int filled =
       static_cast<int>(std::lround(std::clamp(scene.progress, 0.0, 1.0) * size.width));
-  cv::rectangle(frame, cv::Rect(0, bar_top + 3, filled, size.height - bar_top - 6),
-                cv::Scalar(60, 200, 60), cv::FILLED);
+  cv::rectangle(frame, cv::Rect(0, bar_top + 2, filled, size.height - bar_top - 4),
+                cv::Scalar(50, 140, 50), cv::FILLED);
+  cv::putText(frame, scene.title, cv::Point(6, size.height - 5), cv::FONT_HERSHEY_SIMPLEX, 0.4,
+              cv::Scalar(255, 255, 255), 1, cv::LINE_AA);
   return frame;
 }
 

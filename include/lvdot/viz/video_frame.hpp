@@ -16,11 +16,11 @@ struct VideoConfig {
   int height = 240;
   double bev_range = 8.0;  // m, half the side of the bird's-eye square around the robot
   double max_depth = 8.0;  // m, the far end of the depth colour map
-  int bar_height = 16;     // px, the progress bar under the panels
+  int bar_height = 18;     // px, the progress bar (and the title) under the panels
 };
 
-// A depth image (CV_32FC1 m) in colour: near red through far blue (to max_depth), black
-// where there is no return. A BGR image (CV_8UC3) comes back as it is.
+// A depth image (CV_32FC1 m) in colour: near white through far dark blue-grey (to
+// max_depth), black where there is no return. A BGR image (CV_8UC3) comes back as it is.
 cv::Mat cameraPicture(const cv::Mat& image, double max_depth);
 
 struct VideoScene {
@@ -32,7 +32,7 @@ struct VideoScene {
   std::shared_ptr<const Cloud> cloud;  // world points for the bird's-eye view (may be null)
   Pose world_from_body = Pose::Identity();
   double progress = 0.0;  // 0…1 of the input
-  std::string title;      // over the bird's-eye view
+  std::string title;      // on the progress bar
 };
 
 // The frame's size for a camera of this image size (even, as encoders want).
