@@ -82,7 +82,12 @@ if(LVDOT_BUILD_TESTS)
        ${CMAKE_CURRENT_SOURCE_DIR}/ros/node_tests/*.cpp)
   add_executable(lvdot_node_tests ${LVDOT_NODE_TEST_SOURCES})
   target_link_libraries(lvdot_node_tests PRIVATE lvdot_node_core lvdot_options GTest::gtest
-                                                 GTest::gtest_main)
+                                                 GTest::gtest_main ${LVDOT_ROSBAG_STORAGE}
+                                                 nlohmann_json::nlohmann_json)
+  # test_record_bag.cpp runs `lvdot run --record` and reads the bag back with rosbag.
+  target_include_directories(lvdot_node_tests SYSTEM PRIVATE ${LVDOT_ROS_BAG_INCLUDES})
+  target_compile_definitions(lvdot_node_tests PRIVATE LVDOT_CLI_PATH="$<TARGET_FILE:lvdot_cli>")
+  add_dependencies(lvdot_node_tests lvdot_cli)
   gtest_discover_tests(lvdot_node_tests DISCOVERY_TIMEOUT 60)
 
   add_executable(lvdot_listen ${CMAKE_CURRENT_SOURCE_DIR}/ros/tests_integration/lvdot_listen.cpp)

@@ -19,6 +19,7 @@
 
 #include "lvdot/core/timing.hpp"
 #include "lvdot/io/tracks_jsonl.hpp"
+#include "node_msgs.hpp"
 #include "obstacle_msg.hpp"
 
 namespace {
