@@ -31,7 +31,8 @@ struct DemoOptions {
   double duration = 20.0;
   bool debug_images = false;
   bool ablation = false;
-  std::string video;  // --video FILE
+  std::string video;        // --video FILE
+  std::string video_still;  // --video-still FILE
   int video_height = VideoConfig{}.height;
 };
 
@@ -39,6 +40,8 @@ struct DemoOptions {
 // in LiDAR mode one frame per output frame.
 RunSinks demoSinks(const DemoOptions& o, const Config& config, Mode mode) {
   RunSinks sinks;
+  if (o.video.empty() && !o.video_still.empty())
+    throw std::invalid_argument("demo: --video-still needs --video");
   if (o.video.empty()) return sinks;
   VideoOptions v;
   v.path = o.video;
@@ -47,6 +50,8 @@ RunSinks demoSinks(const DemoOptions& o, const Config& config, Mode mode) {
   v.shots.images = mode != Mode::kLidar && !config.rig.cameras.empty();
   v.shots.max_pose_gap = config.pipeline.max_pose_gap;
   v.title = o.scenario + " seed " + std::to_string(o.seed) + ": ";
+  v.still = o.video_still;
+  v.still_stamp = sim::SimOptions{}.start_stamp + 0.5 * o.duration;
   sinks.add(makeVideoSink(v, config.rig.toRig()));
   return sinks;
 }
@@ -168,6 +173,8 @@ Command addDemoCommand(CLI::App& app) {
   app.add_option("--video", o->video,
                  "also write a video (.mp4): the depth camera with the tracked boxes beside "
                  "the bird's-eye view");
+  app.add_option("--video-still", o->video_still,
+                 "with --video: also write its frame at half the duration as a PNG");
   app.add_option("--video-height", o->video_height, "height of the video's panels (px)")
       ->capture_default_str()
       ->check(CLI::Range(120, 1080));

@@ -7,6 +7,8 @@
 #include <opencv2/videoio.hpp>
 #include <stdexcept>
 
+#include "lvdot/viz/bev.hpp"
+
 namespace lvdot::cli {
 
 namespace {
@@ -84,6 +86,10 @@ class VideoSink : public ResultSink {
     for (const CameraShot& shot : shots) {
       if (first_stamp_ < 0) first_stamp_ = shot.stamp;
       cv::Mat f = render(shot);
+      if (!options_.still.empty() && !still_written_ && shot.stamp >= options_.still_stamp) {
+        writeImage(options_.still, f);
+        still_written_ = true;
+      }
       if (started_) {
         put(f);
         continue;
@@ -122,6 +128,7 @@ class VideoSink : public ResultSink {
   cv::Size size_;
   cv::VideoWriter writer_;
   bool started_ = false;
+  bool still_written_ = false;
   std::vector<double> stamps_;
   std::vector<cv::Mat> held_;
   double first_stamp_ = -1.0;

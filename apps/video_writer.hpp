@@ -15,7 +15,9 @@ struct VideoOptions {
   std::string path;
   VideoConfig frame;
   CameraShotsConfig shots;  // which images; with shots.images false, one per output frame
-  std::string title;        // before the time in the bird's-eye view's title
+  std::string title;        // before the time on the progress bar
+  std::string still;        // not empty: the first frame at or after still_stamp as a PNG
+  double still_stamp = 0.0;
 };
 
 // Checks at once that the file can be written (throws std::runtime_error naming it, e.g.

@@ -7,6 +7,7 @@
 #include <filesystem>
 #include <fstream>
 #include <nlohmann/json.hpp>
+#include <opencv2/imgcodecs.hpp>
 #include <opencv2/videoio.hpp>
 #include <regex>
 #include <sstream>
@@ -81,8 +82,8 @@ TEST(CliVideo, RunWritesAFramePerDepthImageAndTheSameTracks) {
 
 TEST(CliVideo, DemoWritesAFramePerDepthImage) {
   const std::string dir = tempDir("video_demo_" + std::to_string(getpid()));
-  const Result r =
-      run("demo --duration 2 --out " + dir + " --video " + dir + "/demo.mp4 --video-height 180");
+  const Result r = run("demo --duration 2 --out " + dir + " --video " + dir +
+                       "/demo.mp4 --video-height 180 --video-still " + dir + "/still.png");
   ASSERT_EQ(r.code, 0) << r.output;
   std::smatch m;
   ASSERT_TRUE(std::regex_search(r.output, m, std::regex(R"(; (\d+) depth frames)"))) << r.output;
@@ -90,6 +91,9 @@ TEST(CliVideo, DemoWritesAFramePerDepthImage) {
   EXPECT_EQ(v.frames, std::stol(m[1].str()));
   EXPECT_EQ(v.width, 240 + 180);
   EXPECT_EQ(v.height, 180 + 18);
+  const cv::Mat still = cv::imread(dir + "/still.png");
+  EXPECT_EQ(still.cols, v.width);
+  EXPECT_EQ(still.rows, v.height);
   std::filesystem::remove_all(dir);
 }
 

@@ -114,7 +114,8 @@ TEST(BoxProjection, DrawnInTheStatesColour) {
   cv::Mat image(80, 100, CV_8UC3, cv::Scalar(0, 0, 0));
   const Box3 b = box({0, 0, 5}, {1, 1, 2});
   ASSERT_EQ(drawObstacles(image, {obstacle(7, b, true)}, Pose::Identity(), smallCamera()), 1);
-  // The near face's left edge at u 37.5 (drawn at 38), v 27.5–52.5: red (BGR 40, 40, 230) at its middle.
+  // The near face's left edge at u 37.5 (drawn at 38), v 27.5–52.5: red (BGR 40, 40, 230)
+  // at its middle.
   const cv::Vec3b px = image.at<cv::Vec3b>(40, 38);
   EXPECT_GT(px[2], 100);
   EXPECT_LT(px[0], px[2]);
