@@ -53,6 +53,7 @@ RunSinks demoSinks(const DemoOptions& o, const Config& config, Mode mode) {
   v.still = o.video_still;
   v.still_stamp = sim::SimOptions{}.start_stamp + 0.5 * o.duration;
   sinks.add(makeVideoSink(v, config.rig.toRig()));
+  sinks.add(std::make_unique<ProgressSink>());  // writing a video takes a while
   return sinks;
 }
 

@@ -7,8 +7,23 @@
 
 #include "lvdot/io/result_sink.hpp"
 #include "lvdot/pipeline/pipeline_state.hpp"
+#include "progress.hpp"
 
 namespace lvdot::cli {
+
+// The terminal's progress bar as a sink, for a run that has none of its own (`lvdot demo
+// --video`): the input's fraction and the frames out so far.
+class ProgressSink : public ResultSink {
+ public:
+  bool takes(const SensorMessage&) const override { return true; }
+  void message(const SensorMessage&, double progress) override { bar_.update(progress, frames_); }
+  void frame(const ObstacleFrame&, std::shared_ptr<const Cloud>) override { ++frames_; }
+  void finish() override { bar_.finish(); }
+
+ private:
+  Progress bar_;
+  long frames_ = 0;
+};
 
 class RunSinks {
  public:

@@ -21,7 +21,7 @@ constexpr std::size_t kRateFrames = 10;
 class VideoSink : public ResultSink {
  public:
   VideoSink(const VideoOptions& options, const SensorRig& rig)
-      : options_(options), shots_(options.shots) {
+      : options_(options), shots_(options.shots), renderer_(options.frame) {
     if (options_.shots.images &&
         static_cast<std::size_t>(options_.shots.camera) < rig.cameras.size()) {
       const CameraRig& cam = rig.cameras[static_cast<std::size_t>(options_.shots.camera)];
@@ -85,7 +85,7 @@ class VideoSink : public ResultSink {
   void write(const std::vector<CameraShot>& shots) {
     for (const CameraShot& shot : shots) {
       if (first_stamp_ < 0) first_stamp_ = shot.stamp;
-      cv::Mat f = render(shot);
+      const cv::Mat& f = render(shot);
       if (!options_.still.empty() && !still_written_ && shot.stamp >= options_.still_stamp) {
         writeImage(options_.still, f);
         still_written_ = true;
@@ -95,11 +95,11 @@ class VideoSink : public ResultSink {
         continue;
       }
       stamps_.push_back(shot.stamp);
-      held_.push_back(std::move(f));
+      held_.push_back(f.clone());  // the renderer draws the next frame into the same buffer
       if (held_.size() > kRateFrames) start();
     }
   }
-  cv::Mat render(const CameraShot& shot) const {
+  const cv::Mat& render(const CameraShot& shot) {
     VideoScene scene;
     scene.image = shot.image;
     scene.camera = camera_;
@@ -118,11 +118,12 @@ class VideoSink : public ResultSink {
                   options_.title.c_str(), shot.stamp - first_stamp_,
                   shot.obstacles.obstacles.size(), dynamic);
     scene.title = title;
-    return renderVideoFrame(scene, options_.frame);
+    return renderer_.render(scene);
   }
 
   VideoOptions options_;
   CameraShots shots_;
+  VideoRenderer renderer_;
   PinholeCamera camera_;  // invalid: no camera images
   Pose body_from_camera_ = Pose::Identity();
   cv::Size size_;

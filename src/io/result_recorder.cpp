@@ -50,10 +50,12 @@ class ResultRecorder : public ResultSink {
       ColorImage picture;
       picture.stamp = shot.stamp;
       picture.camera = config_.shots.camera;
-      cv::Mat small;  // scaled first, drawn after: sharp lines, fewer pixels to colour
-      cv::resize(shot.image, small, cv::Size(camera_.width, camera_.height), 0, 0,
+      // Scaled first, drawn after: sharp lines, fewer pixels to colour. The buffers are kept
+      // (the backend has written the picture when image() returns): no page faults each.
+      cv::resize(shot.image, small_, cv::Size(camera_.width, camera_.height), 0, 0,
                  shot.image.type() == CV_32FC1 ? cv::INTER_NEAREST : cv::INTER_AREA);
-      picture.image = cameraPicture(small, config_.max_depth);
+      cameraPicture(small_, config_.max_depth, picture_, scratch_);
+      picture.image = picture_;
       if (shot.world_from_body)
         drawObstacles(picture.image, shot.obstacles.obstacles,
                       (*shot.world_from_body * body_from_camera_).inverse(), camera_);
@@ -66,6 +68,7 @@ class ResultRecorder : public ResultSink {
   CameraShots shots_;
   PinholeCamera camera_;  // invalid: no pictures
   Pose body_from_camera_ = Pose::Identity();
+  cv::Mat small_, picture_, scratch_;
 };
 
 }  // namespace

@@ -68,14 +68,21 @@ void drawLegend(Canvas& c, const std::string& title) {
 }  // namespace
 
 cv::Mat renderBev(const BevScene& scene, double ppm) {
+  cv::Mat image;
+  renderBev(scene, ppm, image);
+  return image;
+}
+
+void renderBev(const BevScene& scene, double ppm, cv::Mat& image) {
   const Eigen::Vector3d lo = scene.bounds.min(), hi = scene.bounds.max();
   const int margin = 30;
   const double w = std::clamp(hi.x() - lo.x(), 1.0, 200.0),
                h = std::clamp(hi.y() - lo.y(), 1.0, 200.0);
   ppm = std::min(ppm, 1600.0 / std::max(w, h));  // keep the picture a sensible size
-  Canvas c{cv::Mat(static_cast<int>(h * ppm) + 2 * margin, static_cast<int>(w * ppm) + 2 * margin,
-                   CV_8UC3, cv::Scalar(255, 255, 255)),
-           Eigen::Vector2d(lo.x(), lo.y() + h), ppm, margin};
+  image.create(static_cast<int>(h * ppm) + 2 * margin, static_cast<int>(w * ppm) + 2 * margin,
+               CV_8UC3);
+  image.setTo(cv::Scalar(255, 255, 255));
+  Canvas c{image, Eigen::Vector2d(lo.x(), lo.y() + h), ppm, margin};
   for (const Box3& b : scene.structure) c.rect(b, kStructure, 1);
   for (const Point& p : scene.cloud)
     cv::circle(c.image, c.px(p.head<2>().cast<double>()), 1, kPoints, cv::FILLED);
@@ -84,7 +91,6 @@ cv::Mat renderBev(const BevScene& scene, double ppm) {
   for (const Obstacle& o : scene.obstacles.obstacles) drawObstacle(c, o);
   drawRobot(c, scene.robot);
   drawLegend(c, scene.title);
-  return c.image;
 }
 
 void writeBev(const std::string& path, const BevScene& scene) {

@@ -11,6 +11,9 @@ namespace lvdot {
 
 namespace {
 
+// Points drawn in the bird's-eye panel at most (each is a cv::circle).
+constexpr std::size_t kBevPoints = 3000;
+
 int even(double x) {
   return 2 * std::max(1, static_cast<int>(std::lround(x / 2.0)));
 }
@@ -27,57 +30,27 @@ int cameraPanelWidth(const VideoConfig& config, const PinholeCamera& camera) {
   return even(panelHeight(config) * aspect);
 }
 
-cv::Mat cameraPanel(const VideoScene& scene, const VideoConfig& config) {
-  const int width = cameraPanelWidth(config, scene.camera), height = panelHeight(config);
-  if (scene.image.empty() || !scene.camera.valid()) {
-    cv::Mat panel(height, width, CV_8UC3, cv::Scalar(40, 40, 40));
-    cv::putText(panel, "no camera image", cv::Point(10, height / 2), cv::FONT_HERSHEY_SIMPLEX, 0.6,
-                cv::Scalar(220, 220, 220), 1, cv::LINE_AA);
-    return panel;
-  }
-  // Scaled first, drawn after: the lines stay sharp and cost the small image's pixels.
-  const double scale = static_cast<double>(height) / scene.camera.height;
-  cv::Mat small;
-  cv::resize(scene.image, small, cv::Size(width, height), 0, 0,
-             scene.image.type() == CV_32FC1 ? cv::INTER_NEAREST : cv::INTER_AREA);
-  cv::Mat panel = cameraPicture(small, config.max_depth);
-  if (scene.have_pose) {
-    PinholeCamera camera = scaledCamera(scene.camera, scale);
-    camera.width = width;
-    camera.height = height;
-    drawObstacles(panel, scene.obstacles.obstacles, scene.world_from_camera.inverse(), camera);
-  }
-  return panel;
-}
-
-cv::Mat bevPanel(const VideoScene& scene, const VideoConfig& config) {
-  BevScene bev;
-  const Eigen::Vector3d at = scene.world_from_body.translation();
-  const Eigen::Vector3d half(config.bev_range, config.bev_range, 1.0);
-  bev.bounds = Box3::fromMinMax(at - half, at + half);
-  if (scene.cloud) bev.cloud = *scene.cloud;
-  bev.obstacles = scene.obstacles;
-  bev.robot = scene.world_from_body;
-  // renderBev adds a 30 px margin on each side: aim its square at the panel's size.
-  const int side = panelHeight(config);
-  const double ppm = std::max(1.0, (side - 60.0) / (2.0 * config.bev_range));
-  cv::Mat image = renderBev(bev, ppm);
-  cv::Mat panel;
-  cv::resize(image, panel, cv::Size(side, side), 0, 0, cv::INTER_AREA);
-  return panel;
-}
-
 }  // namespace
 
+void cameraPicture(const cv::Mat& image, double max_depth, cv::Mat& picture, cv::Mat& scratch) {
+  if (image.type() != CV_32FC1) {
+    image.copyTo(picture);
+    return;
+  }
+  // 255 (near) … 0 (max_depth and beyond); bone: near white, far dark blue-grey, so the red
+  // and blue boxes stand out on it.
+  image.convertTo(scratch, CV_8UC1, 255.0 / std::max(max_depth, 1e-3));
+  cv::bitwise_not(scratch, scratch);
+  cv::applyColorMap(scratch, picture, cv::COLORMAP_BONE);
+  cv::compare(image, 0.0, scratch, cv::CMP_LE);  // no return
+  picture.setTo(cv::Scalar(0, 0, 0), scratch);
+  cv::compare(image, image, scratch, cv::CMP_NE);  // NaN
+  picture.setTo(cv::Scalar(0, 0, 0), scratch);
+}
+
 cv::Mat cameraPicture(const cv::Mat& image, double max_depth) {
-  if (image.type() != CV_32FC1) return image.clone();
-  cv::Mat scaled;  // 0 (near) … 255 (max_depth and beyond)
-  image.convertTo(scaled, CV_8UC1, 255.0 / std::max(max_depth, 1e-3));
-  cv::Mat picture;
-  // Bone (near white, far dark blue-grey): the red and blue boxes stand out on it.
-  cv::applyColorMap(255 - scaled, picture, cv::COLORMAP_BONE);
-  picture.setTo(cv::Scalar(0, 0, 0), image <= 0.0f);  // no return; NaN compares false
-  picture.setTo(cv::Scalar(0, 0, 0), image != image);
+  cv::Mat picture, scratch;
+  cameraPicture(image, max_depth, picture, scratch);
   return picture;
 }
 
@@ -86,20 +59,67 @@ cv::Size videoFrameSize(const VideoConfig& config, const PinholeCamera& camera) 
           panelHeight(config) + even(config.bar_height)};
 }
 
-cv::Mat renderVideoFrame(const VideoScene& scene, const VideoConfig& config) {
-  const cv::Size size = videoFrameSize(config, scene.camera);
-  cv::Mat frame(size, CV_8UC3, cv::Scalar(30, 30, 30));
-  const cv::Mat left = cameraPanel(scene, config), right = bevPanel(scene, config);
-  left.copyTo(frame(cv::Rect(0, 0, left.cols, left.rows)));
-  right.copyTo(frame(cv::Rect(left.cols, 0, right.cols, right.rows)));
-  const int bar_top = panelHeight(config);
+void VideoRenderer::cameraPanel(const VideoScene& scene, cv::Mat panel) {
+  if (scene.image.empty() || !scene.camera.valid()) {
+    panel.setTo(cv::Scalar(40, 40, 40));
+    cv::putText(panel, "no camera image", cv::Point(10, panel.rows / 2), cv::FONT_HERSHEY_SIMPLEX,
+                0.6, cv::Scalar(220, 220, 220), 1, cv::LINE_AA);
+    return;
+  }
+  // Scaled first, drawn after: the lines stay sharp and cost the small image's pixels.
+  const bool depth = scene.image.type() == CV_32FC1;
+  cv::resize(scene.image, depth ? small_ : panel, panel.size(), 0, 0,
+             depth ? cv::INTER_NEAREST : cv::INTER_AREA);
+  if (depth) cameraPicture(small_, config_.max_depth, panel, scratch_);
+  if (!scene.have_pose) return;
+  PinholeCamera camera =
+      scaledCamera(scene.camera, static_cast<double>(panel.rows) / scene.camera.height);
+  camera.width = panel.cols;
+  camera.height = panel.rows;
+  drawObstacles(panel, scene.obstacles.obstacles, scene.world_from_camera.inverse(), camera);
+}
+
+void VideoRenderer::bevPanel(const VideoScene& scene, cv::Mat panel) {
+  BevScene bev;
+  const Eigen::Vector3d at = scene.world_from_body.translation();
+  const Eigen::Vector3d half(config_.bev_range, config_.bev_range, 1.0);
+  bev.bounds = Box3::fromMinMax(at - half, at + half);
+  if (scene.cloud) {  // every k-th point: a few thousand fill the small square as well
+    const std::size_t step = 1 + scene.cloud->size() / kBevPoints;
+    bev.cloud.reserve(scene.cloud->size() / step + 1);
+    for (std::size_t i = 0; i < scene.cloud->size(); i += step)
+      bev.cloud.push_back((*scene.cloud)[i]);
+  }
+  bev.obstacles = scene.obstacles;
+  bev.robot = scene.world_from_body;
+  // renderBev adds a 30 px margin on each side: aim its square at the panel's size.
+  const double ppm = std::max(1.0, (panel.rows - 60.0) / (2.0 * config_.bev_range));
+  renderBev(bev, ppm, bev_);
+  if (bev_.size() == panel.size())
+    bev_.copyTo(panel);
+  else
+    cv::resize(bev_, panel, panel.size(), 0, 0, cv::INTER_AREA);
+}
+
+const cv::Mat& VideoRenderer::render(const VideoScene& scene) {
+  const cv::Size size = videoFrameSize(config_, scene.camera);
+  frame_.create(size, CV_8UC3);  // kept from frame to frame: no allocation (page faults) each
+  const int height = panelHeight(config_), width = cameraPanelWidth(config_, scene.camera);
+  cameraPanel(scene, frame_(cv::Rect(0, 0, width, height)));
+  bevPanel(scene, frame_(cv::Rect(width, 0, size.width - width, height)));
+  cv::Mat bar = frame_(cv::Rect(0, height, size.width, size.height - height));
+  bar.setTo(cv::Scalar(30, 30, 30));
   const int filled =
       static_cast<int>(std::lround(std::clamp(scene.progress, 0.0, 1.0) * size.width));
-  cv::rectangle(frame, cv::Rect(0, bar_top + 2, filled, size.height - bar_top - 4),
-                cv::Scalar(50, 140, 50), cv::FILLED);
-  cv::putText(frame, scene.title, cv::Point(6, size.height - 5), cv::FONT_HERSHEY_SIMPLEX, 0.4,
+  cv::rectangle(bar, cv::Rect(0, 2, filled, bar.rows - 4), cv::Scalar(50, 140, 50), cv::FILLED);
+  cv::putText(bar, scene.title, cv::Point(6, bar.rows - 5), cv::FONT_HERSHEY_SIMPLEX, 0.4,
               cv::Scalar(255, 255, 255), 1, cv::LINE_AA);
-  return frame;
+  return frame_;
+}
+
+cv::Mat renderVideoFrame(const VideoScene& scene, const VideoConfig& config) {
+  VideoRenderer renderer(config);
+  return renderer.render(scene).clone();
 }
 
 }  // namespace lvdot

@@ -22,6 +22,8 @@ struct BevScene {
 
 // Renders the scene, `pixels_per_metre` at the given scale (image size follows the bounds).
 cv::Mat renderBev(const BevScene& scene, double pixels_per_metre = 60.0);
+// The same into `image`, reallocated only when its size differs (a video's frames).
+void renderBev(const BevScene& scene, double pixels_per_metre, cv::Mat& image);
 // Renders and writes a PNG; throws std::runtime_error naming the path if it cannot.
 void writeBev(const std::string& path, const BevScene& scene);
 // Writes any picture as PNG; throws std::runtime_error naming the path if it cannot.

@@ -22,6 +22,9 @@ struct VideoConfig {
 // A depth image (CV_32FC1 m) in colour: near white through far dark blue-grey (to
 // max_depth), black where there is no return. A BGR image (CV_8UC3) comes back as it is.
 cv::Mat cameraPicture(const cv::Mat& image, double max_depth);
+// The same into `picture` (reallocated only when its size differs), `scratch` a buffer of
+// the caller's kept between calls.
+void cameraPicture(const cv::Mat& image, double max_depth, cv::Mat& picture, cv::Mat& scratch);
 
 struct VideoScene {
   cv::Mat image;         // the camera's color (CV_8UC3) or depth (CV_32FC1); may be empty
@@ -38,7 +41,24 @@ struct VideoScene {
 // The frame's size for a camera of this image size (even, as encoders want).
 cv::Size videoFrameSize(const VideoConfig& config, const PinholeCamera& camera);
 
-// Renders a frame of videoFrameSize(config, scene.camera).
+// Renders frames of videoFrameSize(config, scene.camera) into buffers it keeps: a video's
+// frames cost no allocation each (on this machine the page faults of a fresh frame's
+// megabyte took three quarters of its time).
+class VideoRenderer {
+ public:
+  explicit VideoRenderer(VideoConfig config) : config_(config) {}
+  // Valid until the next call.
+  const cv::Mat& render(const VideoScene& scene);
+
+ private:
+  void cameraPanel(const VideoScene& scene, cv::Mat panel);
+  void bevPanel(const VideoScene& scene, cv::Mat panel);
+
+  VideoConfig config_;
+  cv::Mat frame_, small_, scratch_, bev_;
+};
+
+// One frame, its own copy.
 cv::Mat renderVideoFrame(const VideoScene& scene, const VideoConfig& config);
 
 }  // namespace lvdot
