@@ -65,7 +65,8 @@ class ResultBag : public RecordBackend {
                                   ? (depth ? camera_frames_[i].depth : camera_frames_[i].color)
                                   : frames_.body;
     try {
-      writer_.write(kImageTopic, picture.stamp, serializeMessage(toColorMessage(picture, frame)));
+      serializeMessage(toColorMessage(picture, frame), image_);
+      writer_.write(kImageTopic, picture.stamp, image_);
     } catch (const ConversionError& e) {
       throw BagError("bag '" + path_ + "': " + e.what());
     }
@@ -97,6 +98,7 @@ class ResultBag : public RecordBackend {
   FrameIds frames_;
   std::vector<CameraFrames> camera_frames_;
   ObstacleMarkers markers_;
+  SerializedMessage image_;  // kept: its bytes are reused from picture to picture
 };
 
 }  // namespace

@@ -36,15 +36,24 @@ struct SerializedMessage {
   std::vector<std::uint8_t> bytes;
 };
 
+// Into `out`, whose bytes keep their capacity: a writer of large messages (images) reuses
+// one, and its memory is not fresh (page faults) for each.
 template <typename M>
-SerializedMessage serializeMessage(const M& message) {
+void serializeMessage(const M& message, SerializedMessage& out) {
   namespace traits = ros::message_traits;
-  SerializedMessage out{
-      traits::DataType<M>::value(), traits::MD5Sum<M>::value(), traits::Definition<M>::value(), {}};
+  out.datatype = traits::DataType<M>::value();
+  out.md5sum = traits::MD5Sum<M>::value();
+  out.definition = traits::Definition<M>::value();
   out.bytes.resize(ros::serialization::serializationLength(message));
   ros::serialization::OStream stream(out.bytes.data(),
                                      static_cast<std::uint32_t>(out.bytes.size()));
   ros::serialization::serialize(stream, message);
+}
+
+template <typename M>
+SerializedMessage serializeMessage(const M& message) {
+  SerializedMessage out;
+  serializeMessage(message, out);
   return out;
 }
 
