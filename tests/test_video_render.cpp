@@ -4,6 +4,7 @@
 
 #include <opencv2/core.hpp>
 
+#include "lvdot/io/result_sink.hpp"
 #include "lvdot/viz/box_projection.hpp"
 #include "lvdot/viz/camera_shots.hpp"
 #include "lvdot/viz/video_frame.hpp"
@@ -237,6 +238,58 @@ TEST(CameraShots, WithoutImagesEachFrameIsAShot) {
   EXPECT_TRUE(ready[0].image.empty());
   ASSERT_TRUE(ready[1].world_from_body);
   EXPECT_DOUBLE_EQ(ready[1].world_from_body->translation().y(), 2.0);
+}
+
+}  // namespace
+}  // namespace lvdot
+
+namespace lvdot {
+namespace {
+
+TEST(CameraShots, ColorStreamTakesTheCamerasColorImages) {
+  CameraShotsConfig config;
+  config.color = true;
+  config.camera = 1;
+  CameraShots shots(config);
+  ColorImage color;
+  color.stamp = 5.0;
+  color.camera = 1;
+  color.image = cv::Mat(4, 4, CV_8UC3, cv::Scalar(1, 2, 3));
+  DepthFrame depth = depthAt(5.0);
+  depth.camera = 1;
+  EXPECT_TRUE(shots.takes(color));
+  EXPECT_FALSE(shots.takes(depth));
+  shots.message(depth, 0.1);
+  shots.message(color, 0.2);
+  shots.frame(frameAt(5.0, 4), nullptr);
+  const auto ready = shots.take();
+  ASSERT_EQ(ready.size(), 1u);
+  EXPECT_EQ(ready[0].image.type(), CV_8UC3);
+  EXPECT_EQ(ready[0].obstacles.obstacles.at(0).id, 4);
+}
+
+// A sink that fails on its second frame.
+class FailingSink : public ResultSink {
+ public:
+  bool takes(const SensorMessage&) const override { return true; }
+  void message(const SensorMessage&, double) override {}
+  void frame(const ObstacleFrame&, std::shared_ptr<const Cloud>) override {
+    if (++frames_ == 2) throw std::runtime_error("out.mp4: disk full");
+  }
+  void finish() override { finished_ = true; }
+  int frames_ = 0;
+  bool finished_ = false;
+};
+
+TEST(ResultSink, ErrorOnItsThreadComesBackToTheCaller) {
+  auto sink = onOwnThread(std::make_unique<FailingSink>(), 2);
+  try {
+    for (int i = 0; i < 100; ++i) sink->frame(frameAt(i, 1), nullptr);
+    sink->finish();
+    FAIL() << "the error was lost";
+  } catch (const std::runtime_error& e) {
+    EXPECT_STREQ(e.what(), "out.mp4: disk full");
+  }
 }
 
 }  // namespace
