@@ -27,7 +27,8 @@ set(LVDOT_MSGS_SRC ${CMAKE_CURRENT_SOURCE_DIR}/ros/lvdot_msgs)
 set(LVDOT_MSGS_GEN ${CMAKE_CURRENT_BINARY_DIR}/ros_gen)
 set(LVDOT_MSGS_FLAGS -Ilvdot_msgs:${LVDOT_MSGS_SRC}/msg -Istd_msgs:${LVDOT_STD_MSGS_DIR}
                      -Igeometry_msgs:${LVDOT_GEOMETRY_MSGS_DIR})
-set(LVDOT_MSGS_MSG ${LVDOT_MSGS_SRC}/msg/Obstacle.msg ${LVDOT_MSGS_SRC}/msg/ObstacleArray.msg)
+set(LVDOT_MSGS_MSG ${LVDOT_MSGS_SRC}/msg/PathPoint.msg ${LVDOT_MSGS_SRC}/msg/Obstacle.msg
+                   ${LVDOT_MSGS_SRC}/msg/ObstacleArray.msg)
 set(LVDOT_MSGS_HEADERS)
 function(lvdot_generate_message file template)
   get_filename_component(name ${file} NAME_WE)

@@ -61,6 +61,23 @@ TEST(NodeMarkers, DeleteAllFirstThenBoxTextArrowPerObstacle) {
   EXPECT_EQ(toStd(a.markers[1].header.frame_id), "map");
 }
 
+TEST(NodeMarkers, PredictedPathIsALineFromTheCentreForDynamicObstaclesOnly) {
+  Obstacle moving = obstacle(3, 1.0, true), still = obstacle(8, 4.0, false);
+  for (Obstacle* o : {&moving, &still})
+    for (int k = 1; k <= 8; ++k)
+      o->prediction.push_back(PathPoint{0.25 * k, o->box.center + Eigen::Vector3d(0.25 * k, 0, 0),
+                                        Eigen::Matrix2d::Zero()});
+  ObstacleMarkers markers;
+  const msg::MarkerArray a = markers.update(frameAt(1700000000.0, {moving, still}));
+  const msg::Marker* path = find(a, kPredictionNs, 3);
+  ASSERT_NE(path, nullptr);
+  EXPECT_EQ(path->type, msg::Marker::LINE_STRIP);
+  ASSERT_EQ(path->points.size(), 9u);  // the centre, then the eight points
+  EXPECT_EQ(path->points[0].x, 1.0);
+  EXPECT_EQ(path->points[8].x, 3.0);
+  EXPECT_EQ(find(a, kPredictionNs, 8), nullptr);  // a static obstacle's path stands still
+}
+
 TEST(NodeMarkers, TrailKeepsTheLastTwoSecondsOfALiveTrack) {
   ObstacleMarkers markers(2.0);
   const double t0 = 1700000000.0;

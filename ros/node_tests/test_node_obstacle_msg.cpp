@@ -49,9 +49,40 @@ TEST(NodeObstacleMsg, SerialisedSizeMatchesTheWireLayout) {
   frame.frame_id = "map";
   frame.obstacles.resize(2);
   // Header: seq 4 + stamp 8 + frame_id 4+3; array length 4; per obstacle
-  // id 4 + 3 × 3 doubles 72 + 2 bools + age 4 = 82.
+  // id 4 + 3 × 3 doubles 72 + 2 bools + age 4 + prediction length 4 = 86.
   EXPECT_EQ(ros::serialization::serializationLength(toObstacleArray(frame)),
-            4u + 8u + 7u + 4u + 2u * 82u);
+            4u + 8u + 7u + 4u + 2u * 86u);
+  // A path point: t 8 + centre 24 + cov 4 × 8 = 64.
+  frame.obstacles[0].prediction.resize(8);
+  EXPECT_EQ(ros::serialization::serializationLength(toObstacleArray(frame)),
+            4u + 8u + 7u + 4u + 2u * 86u + 8u * 64u);
+}
+
+TEST(NodeObstacleMsg, PredictedPathComesBackIdentical) {
+  ObstacleFrame frame;
+  frame.stamp = 1700000000.5;
+  Obstacle o;
+  o.id = 3;
+  for (int k = 1; k <= 2; ++k) {
+    PathPoint p;
+    p.t = 0.25 * k;
+    p.center = {1.0 + k, -0.5 * k, 0.85};
+    p.cov << 0.01 * k, 0.001, 0.002, 0.03 * k;
+    o.prediction.push_back(p);
+  }
+  frame.obstacles = {o};
+  const msg::ObstacleArray array = toObstacleArray(frame);
+  ASSERT_EQ(array.obstacles[0].prediction.size(), 2u);
+  EXPECT_EQ(array.obstacles[0].prediction[1].center.x, 3.0);
+  EXPECT_EQ(array.obstacles[0].prediction[0].cov[1], 0.001);  // row-major
+  EXPECT_EQ(array.obstacles[0].prediction[0].cov[2], 0.002);
+  const auto back = fromObstacleArray(array).obstacles.at(0).prediction;
+  ASSERT_EQ(back.size(), 2u);
+  for (std::size_t k = 0; k < back.size(); ++k) {
+    EXPECT_EQ(back[k].t, o.prediction[k].t);
+    EXPECT_EQ(back[k].center, o.prediction[k].center);
+    EXPECT_EQ(back[k].cov, o.prediction[k].cov);
+  }
 }
 
 TEST(NodeObstacleMsg, UnrepresentableStampThrows) {

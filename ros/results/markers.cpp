@@ -70,6 +70,15 @@ void addObstacle(const msg::Header& header, const Obstacle& o, msg::MarkerArray&
   text.text = toRos(std::to_string(o.id));
   out.markers.push_back(text);
 
+  if (o.dynamic && !o.prediction.empty()) {
+    msg::Marker path = base(header, kPredictionNs, o.id, msg::Marker::LINE_STRIP);
+    path.points.push_back(toPoint(o.box.center));
+    for (const PathPoint& p : o.prediction)
+      if (p.center.allFinite()) path.points.push_back(toPoint(p.center));
+    path.scale.x = 0.03;  // line width
+    path.color = rgba(0.1f, 1.0f, 0.3f, 0.9f);
+    out.markers.push_back(path);
+  }
   if (!o.velocity.allFinite()) return;
   msg::Marker arrow = base(header, kVelocityNs, o.id, msg::Marker::ARROW);
   arrow.points = {toPoint(o.box.center), toPoint(o.box.center + o.velocity)};

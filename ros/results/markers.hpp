@@ -12,11 +12,12 @@
 namespace lvdot::ros1 {
 
 // Namespaces of the markers, one marker per obstacle in each (marker id = track id).
-inline constexpr const char* kBoxNs = "boxes";             // CUBE, red dynamic / blue static
-inline constexpr const char* kIdNs = "ids";                // TEXT_VIEW_FACING, the id
-inline constexpr const char* kVelocityNs = "velocity";     // ARROW from centre by 1 s of velocity
-inline constexpr const char* kTrailNs = "trails";          // LINE_STRIP, the recent centres
-inline constexpr const char* kDetectionNs = "detections";  // LINE_LIST wire box, grey
+inline constexpr const char* kBoxNs = "boxes";              // CUBE, red dynamic / blue static
+inline constexpr const char* kIdNs = "ids";                 // TEXT_VIEW_FACING, the id
+inline constexpr const char* kVelocityNs = "velocity";      // ARROW from centre by 1 s of velocity
+inline constexpr const char* kTrailNs = "trails";           // LINE_STRIP, the recent centres
+inline constexpr const char* kPredictionNs = "prediction";  // LINE_STRIP, the predicted path
+inline constexpr const char* kDetectionNs = "detections";   // LINE_LIST wire box, grey
 
 // Builds each output frame's markers and keeps every live track's recent trajectory.
 class ObstacleMarkers {

@@ -36,6 +36,14 @@ msg::Obstacle toObstacleMsg(const Obstacle& obstacle) {
   m.dynamic = obstacle.dynamic;
   m.person = obstacle.person;
   m.age = obstacle.age;
+  m.prediction.reserve(obstacle.prediction.size());
+  for (const PathPoint& p : obstacle.prediction) {
+    msg::PathPoint q;
+    q.t = p.t;
+    q.center = toPoint(p.center);
+    q.cov = {p.cov(0, 0), p.cov(0, 1), p.cov(1, 0), p.cov(1, 1)};
+    m.prediction.push_back(q);
+  }
   return m;
 }
 
@@ -48,6 +56,13 @@ Obstacle fromObstacleMsg(const msg::Obstacle& m) {
   o.dynamic = m.dynamic;
   o.person = m.person;
   o.age = m.age;
+  for (const auto& q : m.prediction) {
+    PathPoint p;
+    p.t = q.t;
+    p.center = toEigen(q.center);
+    p.cov << q.cov[0], q.cov[1], q.cov[2], q.cov[3];
+    o.prediction.push_back(p);
+  }
   return o;
 }
 

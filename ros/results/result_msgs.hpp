@@ -10,6 +10,7 @@
 #include "lvdot_ros/msgs.hpp"
 
 namespace lvdot::ros1::msg {
+using PathPoint = lvdot_msgs::PathPoint_<A>;
 using Obstacle = lvdot_msgs::Obstacle_<A>;
 using ObstacleArray = lvdot_msgs::ObstacleArray_<A>;
 using Marker = visualization_msgs::Marker_<A>;

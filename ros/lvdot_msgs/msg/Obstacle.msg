@@ -6,3 +6,4 @@ geometry_msgs/Vector3 velocity  # m/s
 bool dynamic                  # classified as moving
 bool person                   # confirmed by a 2D person box
 int32 age                     # frames since the track was born
+PathPoint[] prediction        # where it will be: steps of prediction.step_s to horizon_s
