@@ -2,14 +2,14 @@
 // back has a frame per depth image at the layout's size, and the tracks are the same
 // byte for byte with or without --video and --record.
 #include <gtest/gtest.h>
-
 #include <unistd.h>
+
+#include <cctype>
 #include <filesystem>
 #include <fstream>
 #include <nlohmann/json.hpp>
 #include <opencv2/imgcodecs.hpp>
 #include <opencv2/videoio.hpp>
-#include <regex>
 #include <sstream>
 
 #include "cli_fixtures.hpp"
@@ -85,10 +85,17 @@ TEST(CliVideo, DemoWritesAFramePerDepthImage) {
   const Result r = run("demo --duration 2 --out " + dir + " --video " + dir +
                        "/demo.mp4 --video-height 180 --video-still " + dir + "/still.png");
   ASSERT_EQ(r.code, 0) << r.output;
-  std::smatch m;
-  ASSERT_TRUE(std::regex_search(r.output, m, std::regex(R"(; (\d+) depth frames)"))) << r.output;
+  // "…; N depth frames": the count before the words (no std::regex: GCC 12 warns inside it
+  // under the sanitizers).
+  const std::size_t words = r.output.find(" depth frames");
+  ASSERT_NE(words, std::string::npos) << r.output;
+  std::size_t digits = words;
+  while (digits > 0 && std::isdigit(static_cast<unsigned char>(r.output[digits - 1]))) --digits;
+  ASSERT_LT(digits, words) << r.output;
+  ASSERT_GE(digits, 2u);
+  ASSERT_EQ(r.output.substr(digits - 2, 2), "; ") << r.output;
   const VideoFile v = readVideo(dir + "/demo.mp4");
-  EXPECT_EQ(v.frames, std::stol(m[1].str()));
+  EXPECT_EQ(v.frames, std::stol(r.output.substr(digits, words - digits)));
   EXPECT_EQ(v.width, 240 + 180);
   EXPECT_EQ(v.height, 180 + 18);
   const cv::Mat still = cv::imread(dir + "/still.png");
