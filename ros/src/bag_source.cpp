@@ -6,11 +6,12 @@
 
 namespace lvdot::ros1::detail {
 
-BagSource::BagSource(const std::string& path) : path_(path) {
+BagSource::BagSource(const std::string& path) : MessageSource(path) {
   try {
     summary_ = readIndex(path);
     indexed_ = true;
   } catch (const BagError&) {
+    indexed_ = false;
     scanSummary();  // no index (recording cut short) or a damaged one
   }
 }

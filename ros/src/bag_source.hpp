@@ -30,13 +30,6 @@ class BagSource : public MessageSource {
   explicit BagSource(const std::string& path);
   ~BagSource() override;
 
-  const std::string& path() const override { return path_; }
-  const BagSummary& summary() const override { return summary_; }
-  bool indexed() const override { return indexed_; }
-  // Damage found by the first scan of an unindexed bag; with an index, damage shows only
-  // when streaming reaches it.
-  const std::string& damage() const override { return damage_; }
-
   // Up to `max` messages of `topic` from the start of the file (small topics, up front).
   std::vector<RawMessage> first(const std::string& topic, std::size_t max) override;
   // Starts streaming the given topics from the start, merged in receive-time order
@@ -72,10 +65,6 @@ class BagSource : public MessageSource {
   static constexpr std::size_t kCopiedBelow = 64 * 1024;
   std::size_t count(const std::string& topic) const;
 
-  std::string path_;
-  BagSummary summary_;
-  bool indexed_ = false;
-  std::string damage_;
   std::map<std::pair<std::string, std::string>, Connection> connections_;  // stable addresses
   std::set<std::string> streamed_;
   std::unique_ptr<RecordScanner> scanner_;

@@ -24,7 +24,7 @@ std::string text(sqlite3_stmt* s, int column) {
 
 }  // namespace
 
-Db3Source::Db3Source(const std::string& path) : path_(path) {
+Db3Source::Db3Source(const std::string& path) : MessageSource(path) {
   if (sqlite3_open_v2(path.c_str(), &db_, SQLITE_OPEN_READONLY, nullptr) != SQLITE_OK) {
     const std::string why = db_ ? sqlite3_errmsg(db_) : "out of memory";
     sqlite3_close(db_);

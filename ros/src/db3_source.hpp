@@ -19,10 +19,6 @@ class Db3Source : public MessageSource {
   explicit Db3Source(const std::string& path);
   ~Db3Source() override;
 
-  const std::string& path() const override { return path_; }
-  const BagSummary& summary() const override { return summary_; }
-  bool indexed() const override { return true; }
-  const std::string& damage() const override { return damage_; }
   std::vector<RawMessage> first(const std::string& topic, std::size_t max) override;
   void stream(const std::vector<std::string>& topics) override;
   std::optional<RawMessage> next() override;
@@ -39,11 +35,8 @@ class Db3Source : public MessageSource {
   const Connection& topicOf(std::int64_t row, std::int64_t topic) const;  // checked
   [[noreturn]] void fail(const std::string& what) const;
 
-  std::string path_;
   sqlite3* db_ = nullptr;
-  sqlite3_stmt* blob_ = nullptr;  // SELECT data FROM messages WHERE id = ?
-  BagSummary summary_;
-  std::string damage_;
+  sqlite3_stmt* blob_ = nullptr;               // SELECT data FROM messages WHERE id = ?
   std::map<std::int64_t, Connection> topics_;  // by topic id; stable addresses
   std::vector<Key> keys_;
   std::size_t next_ = 0;

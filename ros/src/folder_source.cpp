@@ -21,7 +21,7 @@ std::uint64_t ns(double seconds) {
 
 }  // namespace
 
-FolderSource::FolderSource(const std::string& path) : path_(path) {
+FolderSource::FolderSource(const std::string& path) : MessageSource(path) {
   const std::filesystem::path yaml = std::filesystem::path(path) / "metadata.yaml";
   const std::string where = "rosbag2 folder '" + path + "': ";
   if (!std::filesystem::is_regular_file(yaml))

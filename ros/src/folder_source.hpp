@@ -13,21 +13,13 @@ class FolderSource : public MessageSource {
   explicit FolderSource(const std::string& path);
   ~FolderSource() override;
 
-  const std::string& path() const override { return path_; }
-  const BagSummary& summary() const override { return summary_; }
-  bool indexed() const override { return indexed_; }
-  const std::string& damage() const override { return damage_; }
   std::vector<RawMessage> first(const std::string& topic, std::size_t max) override;
   void stream(const std::vector<std::string>& topics) override;
   std::optional<RawMessage> next() override;
   std::string where(const RawMessage& raw) const override;
 
  private:
-  std::string path_;
   std::vector<std::unique_ptr<MessageSource>> files_;
-  BagSummary summary_;
-  bool indexed_ = true;
-  std::string damage_;
   std::vector<std::optional<RawMessage>> heads_;  // per file, the next message
   std::map<const Connection*, std::size_t> file_of_;
   std::uint64_t taken_ = 0;

@@ -39,7 +39,7 @@ const char* opName(std::uint8_t op) {
 
 }  // namespace
 
-McapSource::McapSource(const std::string& path) : path_(path) {
+McapSource::McapSource(const std::string& path) : MessageSource(path) {
   fd_ = ::open(path.c_str(), O_RDONLY | O_CLOEXEC);
   if (fd_ < 0) throw BagError("mcap '" + path + "': cannot open it: " + std::strerror(errno));
   struct stat st {};

@@ -19,10 +19,6 @@ class McapSource : public MessageSource {
   explicit McapSource(const std::string& path);
   ~McapSource() override;
 
-  const std::string& path() const override { return path_; }
-  const BagSummary& summary() const override { return summary_; }
-  bool indexed() const override { return indexed_; }
-  const std::string& damage() const override { return damage_; }
   std::vector<RawMessage> first(const std::string& topic, std::size_t max) override;
   void stream(const std::vector<std::string>& topics) override;
   std::optional<RawMessage> next() override;
@@ -54,12 +50,8 @@ class McapSource : public MessageSource {
   void finishSummary(const std::map<std::uint16_t, std::uint64_t>& counts);
   std::string at(std::uint64_t pos) const;  // "mcap 'path': record at byte pos"
 
-  std::string path_;
   int fd_ = -1;
   std::uint64_t file_size_ = 0;
-  BagSummary summary_;
-  bool indexed_ = false;
-  std::string damage_;
   std::map<std::uint16_t, mcap::Schema> schemas_;
   std::map<std::uint16_t, Connection> channels_;  // stable addresses
   std::set<std::string> streamed_;

@@ -74,13 +74,13 @@ struct StreamOrder {
 class MessageSource {
  public:
   virtual ~MessageSource() = default;
-  virtual const std::string& path() const = 0;
-  virtual const BagSummary& summary() const = 0;
+  const std::string& path() const { return path_; }
+  const BagSummary& summary() const { return summary_; }
   // False: the file's index (summary section) was missing or unreadable and was rebuilt by
   // a scan.
-  virtual bool indexed() const = 0;
+  bool indexed() const { return indexed_; }
   // Damage the first scan found; with an index, damage shows only when streaming meets it.
-  virtual const std::string& damage() const = 0;
+  const std::string& damage() const { return damage_; }
   // Up to `max` messages of `topic` from the start of the file (small topics, up front).
   virtual std::vector<RawMessage> first(const std::string& topic, std::size_t max) = 0;
   // Starts streaming the given topics from the start, merged in StreamOrder.
@@ -90,6 +90,14 @@ class MessageSource {
   virtual std::optional<RawMessage> next() = 0;
   // Where `raw` lies ("file 'x': chunk at byte 4096, message at byte 120"), for errors.
   virtual std::string where(const RawMessage& raw) const = 0;
+
+ protected:
+  explicit MessageSource(std::string path) : path_(std::move(path)) {}
+  // Filled by the source's constructor.
+  std::string path_;
+  BagSummary summary_;
+  bool indexed_ = true;
+  std::string damage_;
 };
 
 // The source for `path` by what it is: a folder (rosbag2: metadata.yaml and its files) or
