@@ -76,6 +76,7 @@ Writer::~Writer() {
 
 void Writer::put(const std::vector<std::uint8_t>& bytes) {
   if (!file_) throw std::runtime_error("mcap '" + path_ + "': written after close()");
+  if (bytes.empty()) return;  // fwrite's buffer must not be null, and an empty vector's may be
   if (std::fwrite(bytes.data(), 1, bytes.size(), file_) != bytes.size())
     throw std::runtime_error("mcap '" + path_ + "': write failed");
   offset_ += bytes.size();
