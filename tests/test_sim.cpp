@@ -186,8 +186,14 @@ TEST(SimWorld, CartRollsInFrontOfItsPusher) {
     const ActorState& p = actors[cart.pusher];
     const ActorState& c = actors.back();
     ASSERT_EQ(c.cls, "cart");
-    EXPECT_EQ(c.velocity, p.velocity);
     if (p.velocity.norm() < 0.1) continue;
+    // Away from the instants the pusher's velocity jumps, the cart moves with them.
+    bool near_change = false;
+    for (const Piece& piece : pusher.path.pieces())
+      near_change = near_change || std::abs(t - piece.t0) < 0.01 || std::abs(t - piece.t1) < 0.01;
+    if (!near_change) {
+      EXPECT_LT((c.velocity - p.velocity).norm(), 1e-6) << "t=" << t;
+    }
     ++moving;
     // Axis-parallel legs: the cart's long side points along the motion, 0.05 m ahead.
     const Eigen::Vector3d dir = p.velocity.normalized();
@@ -195,4 +201,28 @@ TEST(SimWorld, CartRollsInFrontOfItsPusher) {
     EXPECT_NEAR(std::abs(c.box.size.dot(dir)), 0.9, 1e-9);
   }
   EXPECT_GT(moving, 20);
+}
+// A cart is swung round its pusher at a turn, never flipped: its box moves continuously
+// (the earlier cart jumped 1.1 m between two scans when its pusher set off sideways).
+TEST(SimWorld, CartSwingsRoundItsPusherWithoutJumps) {
+  int carts = 0;
+  for (const std::string& name : presetNames()) {
+    for (std::uint64_t seed = 1; seed <= 8; ++seed) {
+      const World w = makeWorld(name, seed);
+      if (w.carts.empty()) continue;
+      ++carts;
+      const double dt = 0.01;
+      Box3 last = w.actorsAt(0.0).back().box;
+      double turned = 0.0;  // largest change of the box's long side, to see turns happen
+      for (double t = dt; t <= w.duration; t += dt) {
+        const Box3 box = w.actorsAt(t).back().box;
+        // 1.5 m/s walking plus the swing: 1.6 rad/s at under 1.2 m is under 3.5 m/s.
+        ASSERT_LT((box.center - last.center).norm(), 3.5 * dt) << name << seed << " t=" << t;
+        turned = std::max(turned, (box.size - last.size).cwiseAbs().maxCoeff());
+        last = box;
+      }
+      EXPECT_LT(turned, 0.05) << name << seed;  // sizes change smoothly too
+    }
+  }
+  EXPECT_GT(carts, 2);
 }

@@ -28,6 +28,8 @@ class Planner {
                                     const Eigen::Vector2d& heading) const;
   bool staticClear(const WalkerSpec& s, const Eigen::Vector2d& p, const Eigen::Vector2d& h) const;
   bool segmentClear(const WalkerSpec& s, const Eigen::Vector2d& a, const Eigen::Vector2d& b) const;
+  bool turnClear(const WalkerSpec& s, const Eigen::Vector2d& p, const Eigen::Vector2d& a,
+                 const Eigen::Vector2d& b) const;
   bool dynamicClear(const Agent& me, double t_from, double t_to) const;
   bool extend(Agent& me, double& direction);
   Eigen::Vector2d sampleGoal(const WalkerSpec& s, const Eigen::Vector2d& from, double& direction);
@@ -59,6 +61,17 @@ bool Planner::staticClear(const WalkerSpec& s, const Eigen::Vector2d& p,
     for (const Footprint& o : statics_) {
       if (clearance(f, o) < cfg_.obstacle_margin) return false;
     }
+  }
+  return true;
+}
+
+// The cart swung round its standing pusher from heading a to b clears walls and clutter.
+bool Planner::turnClear(const WalkerSpec& s, const Eigen::Vector2d& p, const Eigen::Vector2d& a,
+                        const Eigen::Vector2d& b) const {
+  Trajectory turn(p, a);
+  turn.wait(turnSeconds(a, b), b);
+  for (int i = 0; i <= 16; ++i) {
+    if (!staticClear(s, p, turn.heading(turn.endTime() * i / 16.0))) return false;
   }
   return true;
 }
@@ -146,9 +159,14 @@ bool Planner::extend(Agent& me, double& direction) {
     const double speed =
         std::clamp(preferred_speed_ * rng_.uniform(0.8, 1.2), cfg_.min_speed, cfg_.max_speed);
     const double pause = rng_.uniform(0.0, cfg_.max_pause);
+    const Eigen::Vector2d dir_to_goal = (goal - from).normalized();
+    const double turn = turnSeconds(me.path.endHeading(), dir_to_goal);
+    if (me.spec.pushes_cart && !turnClear(me.spec, from, me.path.endHeading(), dir_to_goal))
+      continue;
     for (const double wait : kWaits) {
+      if (me.spec.pushes_cart && wait < turn) continue;  // a cart is swung round, not flipped
       Agent cand = me;
-      cand.path.wait(wait, (goal - from).normalized());
+      cand.path.wait(wait, dir_to_goal);
       cand.path.moveTo(goal, speed);
       cand.path.wait(pause);
       if (dynamicClear(cand, t0, cand.path.endTime() + hold)) {

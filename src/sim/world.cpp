@@ -9,16 +9,30 @@ Box3 Room::interior() const {
                           Eigen::Vector3d(max.x(), max.y(), height));
 }
 
+// The cart's long side lies along `heading`; while the pusher turns it swings round them,
+// its axis-aligned box the bounds of the turned cart, held off the pusher by `gap`.
 Box3 cartBox(const Cart& cart, double pusher_radius, const Eigen::Vector2d& position,
              const Eigen::Vector2d& heading) {
-  const bool along_x = std::abs(heading.x()) >= std::abs(heading.y());
-  const Eigen::Vector2d axis = along_x ? Eigen::Vector2d(heading.x() < 0 ? -1 : 1, 0)
-                                       : Eigen::Vector2d(0, heading.y() < 0 ? -1 : 1);
+  const double n = heading.norm();
+  const Eigen::Vector2d u = n > 1e-9 ? Eigen::Vector2d(heading / n) : Eigen::Vector2d::UnitX();
   const double length = cart.size.x(), width = cart.size.y(), height = cart.size.z();
-  const Eigen::Vector2d c = position + axis * (pusher_radius + cart.gap + 0.5 * length);
-  const Eigen::Vector3d size =
-      along_x ? Eigen::Vector3d(length, width, height) : Eigen::Vector3d(width, length, height);
-  return Box3{Eigen::Vector3d(c.x(), c.y(), 0.5 * height), size};
+  const Eigen::Vector2d half(0.5 * (std::abs(u.x()) * length + std::abs(u.y()) * width),
+                             0.5 * (std::abs(u.y()) * length + std::abs(u.x()) * width));
+  // The smallest offset along u at which the box clears the pusher: bisection (the box's
+  // distance from the pusher grows with the offset).
+  const double clear = pusher_radius + cart.gap;
+  const auto distance = [&](double d) {
+    const Eigen::Vector2d c = d * u;
+    return (c.cwiseAbs() - half).cwiseMax(0.0).norm();
+  };
+  double lo = 0.0, hi = clear + length + width;
+  for (int i = 0; i < 40; ++i) {
+    const double mid = 0.5 * (lo + hi);
+    (distance(mid) < clear ? lo : hi) = mid;
+  }
+  const Eigen::Vector2d c = position + hi * u;
+  return Box3{Eigen::Vector3d(c.x(), c.y(), 0.5 * height),
+              Eigen::Vector3d(2.0 * half.x(), 2.0 * half.y(), height)};
 }
 
 std::vector<ActorState> World::actorsAt(double t) const {
@@ -42,7 +56,11 @@ std::vector<ActorState> World::actorsAt(double t) const {
     a.cls = "cart";
     a.is_cylinder = false;
     a.box = cartBox(c, p.radius, p.path.position(t), p.path.heading(t));
-    a.velocity.head<2>() = p.path.velocity(t);
+    // The box's own motion: the pusher's, and its swing while they turn.
+    constexpr double h = 1e-3;
+    const Box3 before = cartBox(c, p.radius, p.path.position(t - h), p.path.heading(t - h));
+    const Box3 after = cartBox(c, p.radius, p.path.position(t + h), p.path.heading(t + h));
+    a.velocity.head<2>() = (after.center - before.center).head<2>() / (2.0 * h);
     actors.push_back(a);
   }
   return actors;

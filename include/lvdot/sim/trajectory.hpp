@@ -11,14 +11,22 @@ struct Piece {
   double t0 = 0.0, t1 = 0.0;
   Eigen::Vector2d p0 = Eigen::Vector2d::Zero(), p1 = Eigen::Vector2d::Zero();
   Eigen::Vector2d heading = Eigen::Vector2d::UnitX();  // unit facing direction
+  // Facing direction at t0: a wait turns from it to `heading` (see Trajectory::heading).
+  Eigen::Vector2d heading0 = Eigen::Vector2d::UnitX();
 };
+
+// rad/s a walker turns while standing: a cart cannot be swung round faster than this.
+constexpr double kTurnRate = 1.6;
+// Seconds a standing turn from `from` to `to` (unit vectors) takes.
+double turnSeconds(const Eigen::Vector2d& from, const Eigen::Vector2d& to);
 
 class Trajectory {
  public:
   Trajectory() = default;
   Trajectory(const Eigen::Vector2d& start, const Eigen::Vector2d& heading);
 
-  // Stand still for `duration` seconds facing `heading` (e.g. turning before a walk).
+  // Stand still for `duration` seconds, turning to face `heading` at kTurnRate (faster when
+  // the wait is too short for the turn): e.g. turning before a walk.
   void wait(double duration, const Eigen::Vector2d& heading);
   void wait(double duration) { wait(duration, endHeading()); }
   // Walk in a straight line to `target` at `speed` m/s.

@@ -80,8 +80,8 @@ struct World {
   std::vector<Footprint> staticFootprints() const;
 };
 
-// A cart's box for a pusher at `position` facing `heading` (snapped to the nearer axis:
-// boxes stay axis-aligned).
+// A cart's box for a pusher at `position` facing `heading`: the axis-aligned bounds of the
+// cart turned to `heading`, just clear of the pusher (boxes stay axis-aligned).
 Box3 cartBox(const Cart& cart, double pusher_radius, const Eigen::Vector2d& position,
              const Eigen::Vector2d& heading);
 
