@@ -28,6 +28,12 @@ void visitTracker(TrackerConfig& c, V& v) {
           "a track is reported while its detections' mean score is at least this", kUnit);
   v.field("birth_clearance", c.birth_clearance,
           "m, no track is born this close to a live track's prediction", kNonNegative);
+  v.field("merge_distance", c.merge_distance,
+          "m, of two tracks this close the one with fewer detections is dropped (0: off)",
+          kNonNegative);
+  v.field("reid_seconds", c.reid_seconds,
+          "s a dead track is kept, unreported, for a detection to revive it (0: off)",
+          kNonNegative);
   v.field("path_window_s", c.path_window_s,
           "s of a track's positions whose slope starts its predicted path", kPositive);
 }

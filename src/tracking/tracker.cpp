@@ -15,6 +15,7 @@ Tracker::Tracker(const TrackerConfig& config, const AssociationConfig& associati
 
 void Tracker::reset() {
   tracks_.clear();
+  lost_.clear();
   scenes_.clear();
   period_.clear();
   next_id_ = 1;
@@ -93,6 +94,55 @@ bool Tracker::clearForBirth(const Measurement& m) const {
   return true;
 }
 
+// Of two tracks on one object the one matched this frame stays (both matched: the one with
+// more detections, then the older): the survivor keeps its id, the other is dropped.
+void Tracker::mergeDuplicates(std::vector<char>& matched) {
+  if (!(config_.merge_distance > 0.0)) return;
+  std::vector<char> drop(tracks_.size(), 0);
+  for (std::size_t i = 0; i < tracks_.size(); ++i) {
+    for (std::size_t j = i + 1; j < tracks_.size() && !drop[i]; ++j) {
+      if (drop[j]) continue;
+      const double d = (tracks_[i].position() - tracks_[j].position()).head<2>().norm();
+      if (!(d < config_.merge_distance)) continue;
+      const bool keep_i =
+          matched[i] != matched[j] ? matched[i] != 0 : tracks_[i].hits() >= tracks_[j].hits();
+      drop[keep_i ? j : i] = 1;  // i is the older: birth order
+    }
+  }
+  std::size_t alive = 0;
+  for (std::size_t i = 0; i < tracks_.size(); ++i) {
+    if (drop[i]) continue;
+    if (alive != i) {
+      tracks_[alive] = std::move(tracks_[i]);
+      matched[alive] = matched[i];
+    }
+    ++alive;
+  }
+  tracks_.erase(tracks_.begin() + static_cast<std::ptrdiff_t>(alive), tracks_.end());
+  matched.resize(alive);
+}
+
+// Lost tracks against the detections that would start tracks (indices into meas): the
+// association's gates and costs, the unseen time growing the gate. Pairs (lost, meas).
+std::vector<std::pair<int, int>> Tracker::reidentify(const std::vector<Measurement>& meas,
+                                                     const std::vector<int>& unmatched,
+                                                     double stamp) const {
+  if (lost_.empty() || unmatched.empty()) return {};
+  std::vector<TrackCandidate> candidates;
+  for (const Track& t : lost_)
+    candidates.push_back(
+        TrackCandidate{t.expected(), t.velocity().norm(), t.missed(), stamp - t.lastHit()});
+  std::vector<FeatureInput> inputs;
+  for (const int j : unmatched) {
+    const Measurement& m = meas[static_cast<std::size_t>(j)];
+    inputs.push_back(FeatureInput{m.box.center, m.box.size, m.num_points, m.spread, m.cls});
+  }
+  std::vector<std::pair<int, int>> pairs;
+  for (const auto& [li, uj] : associate(association_, candidates, inputs, 0.0))
+    pairs.emplace_back(li, unmatched[static_cast<std::size_t>(uj)]);
+  return pairs;
+}
+
 // Entry needs speed and displaced points; once dynamic, speed alone (hold_on_speed). With no
 // cloud this frame, or a detection without points (boxes-only input), speed alone decides.
 // With clouds but none reference_age_s old yet (start-up) there is no candidate: better to
@@ -120,6 +170,7 @@ ObstacleFrame Tracker::update(const DetectionFrame& frame, const Cloud* scene_cl
   const double dt = stepSeconds(frame.stamp);
   const double stamp = last_stamp_;  // monotonic clock used for velocity baselines
   for (Track& t : tracks_) t.predict(dt, config_.coast_constant_velocity && t.missed() > 0);
+  for (Track& t : lost_) t.predict(dt, true);
 
   std::vector<Measurement> meas;
   std::vector<const Detection*> source;
@@ -145,14 +196,41 @@ ObstacleFrame Tracker::update(const DetectionFrame& frame, const Cloud* scene_cl
   std::size_t alive = 0;
   for (std::size_t i = 0; i < tracks_.size(); ++i) {
     if (!track_matched[i]) tracks_[i].markMissed();
-    if (stamp - tracks_[i].lastHit() > config_.max_coast_seconds) continue;
+    if (stamp - tracks_[i].lastHit() > config_.max_coast_seconds) {
+      if (config_.reid_seconds > 0.0 && tracks_[i].hits() >= config_.confirm_hits)
+        lost_.push_back(std::move(tracks_[i]));
+      continue;
+    }
     if (alive != i) tracks_[alive] = std::move(tracks_[i]);
     matched.push_back(track_matched[i]);
     ++alive;
   }
   tracks_.erase(tracks_.begin() + static_cast<std::ptrdiff_t>(alive), tracks_.end());
+  mergeDuplicates(matched);
 
-  for (std::size_t j = 0; j < meas.size(); ++j) {
+  std::vector<int> unborn;
+  for (std::size_t j = 0; j < meas.size(); ++j)
+    if (!det_matched[j] && clearForBirth(meas[j])) unborn.push_back(static_cast<int>(j));
+  std::vector<char> revived(lost_.size(), 0);
+  for (const auto& [li, dj] : reidentify(meas, unborn, stamp)) {
+    lost_[li].update(meas[dj], stamp);
+    classify(lost_[li], *source[dj], meas[dj], past, have_scene, stamp);
+    tracks_.push_back(std::move(lost_[li]));
+    matched.push_back(1);
+    revived[li] = 1;
+    det_matched[dj] = 1;
+  }
+  std::size_t kept = 0;
+  for (std::size_t i = 0; i < lost_.size(); ++i) {
+    if (revived[i] || stamp - lost_[i].lastHit() > config_.max_coast_seconds + config_.reid_seconds)
+      continue;
+    if (kept != i) lost_[kept] = std::move(lost_[i]);
+    ++kept;
+  }
+  lost_.erase(lost_.begin() + static_cast<std::ptrdiff_t>(kept), lost_.end());
+
+  for (const int j : unborn) {
+    // Checked again: a box next to one born a moment ago in this loop is its duplicate.
     if (det_matched[j] || static_cast<int>(tracks_.size()) >= config_.max_tracks ||
         !clearForBirth(meas[j]))
       continue;

@@ -53,6 +53,17 @@ struct TrackerConfig {
   // a duplicate box, or a lost track's detection its own gate just missed, is not a new
   // person.
   double birth_clearance = 0.0;
+  // Two live tracks whose centres come this close (planar, m) follow one object: a
+  // duplicate box kept the second one alive, and the two would take turns on the person.
+  // The one with fewer detections (then the younger) is dropped. Two people's centres stay
+  // apart by their bodies' width (0.4 m and more). 0: off.
+  double merge_distance = 0.0;
+  // A track that has died (max_coast_seconds unseen) is kept, unreported, this many seconds
+  // longer: a detection no live track takes and that would start a track is first matched
+  // against these lost tracks (the box gate, grown with the time unseen), and a match
+  // revives the lost track with its id. A person hidden behind another for 3 s is the same
+  // person. 0: off.
+  double reid_seconds = 0.0;
   // s of a track's own positions whose slope starts its predicted path (Track::pathVelocity;
   // measured on crowd seeds 1, 2: 0.3 s gave the smallest mean error 1 s and 2 s ahead, 0.5 and 0.8
   // s more).
@@ -80,6 +91,10 @@ class Tracker {
   std::vector<std::pair<int, int>> matchInStages(const std::vector<Measurement>& meas, double dt,
                                                  double stamp) const;
   bool clearForBirth(const Measurement& m) const;
+  void mergeDuplicates(std::vector<char>& matched);
+  std::vector<std::pair<int, int>> reidentify(const std::vector<Measurement>& meas,
+                                              const std::vector<int>& unmatched,
+                                              double stamp) const;
   void classify(Track& track, const Detection& detection, const Measurement& m,
                 const PastScene& past, bool have_scene, double stamp);
   ObstacleFrame output(double frame_stamp, double stamp, const std::vector<char>& matched) const;
@@ -89,6 +104,7 @@ class Tracker {
   KalmanConfig kalman_;
   DynamicConfig dynamic_;
   std::vector<Track> tracks_;
+  std::vector<Track> lost_;  // died recently; revived by a detection (reid_seconds)
   SceneHistory scenes_;
   FramePeriod period_;
   int next_id_ = 1;
