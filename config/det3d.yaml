@@ -9,6 +9,8 @@ tracker:
   max_coast_seconds: 2.0  # keep a lost person's track through a burst of misses
   confirm_hits: 3         # report a track once seen three times: one-frame clutter never shows
   birth_clearance: 0.6    # m: a duplicate box next to a track is not a new person
+  merge_distance: 0.3     # m: two tracks this close follow one person; the duplicate goes
+  reid_seconds: 3.0       # a lost track waits 3 s more for its person to reappear
 association:
   box_gate: 0.8           # m, planar centre gate of a box against the prediction
   box_gate_per_second: 0.8

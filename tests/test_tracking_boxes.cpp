@@ -149,3 +149,51 @@ TEST(BaselineTracker, Ab3dmotBirthAndDeath) {
 
 }  // namespace
 }  // namespace lvdot
+
+namespace lvdot {
+namespace {
+
+// Two tracks that come to follow one person (a duplicate box kept the second alive) are
+// merged: the one matched this frame stays, with its id.
+TEST(TrackingBoxes, MergeDistanceDropsTheDuplicateTrack) {
+  const auto run = [](double merge_distance) {
+    TrackerConfig config;
+    config.merge_distance = merge_distance;
+    config.max_coast_seconds = 2.0;
+    Tracker tracker(config);
+    // Two boxes 0.8 m apart start two tracks; the second one's box then comes within 0.2 m
+    // of the first, and from frame 6 on only the first box is detected.
+    for (int i = 0; i < 12; ++i) {
+      std::vector<Detection> boxes{person(0.05 * i, 0)};
+      if (i < 6) boxes.push_back(person(0.05 * i, 0.8 - 0.12 * i));
+      tracker.update(frame(0.1 * i, boxes), nullptr);
+    }
+    return tracker.tracks();
+  };
+  const std::vector<Track> merged = run(0.3);
+  ASSERT_EQ(merged.size(), 1u);
+  EXPECT_EQ(merged[0].id(), 1);    // the track matched every frame
+  EXPECT_EQ(run(0.0).size(), 2u);  // without: the duplicate coasts beside the person
+}
+
+// A person hidden longer than the coast time keeps their id when seen again where their
+// track's prediction says, if lost tracks are kept (reid_seconds).
+TEST(TrackingBoxes, LostTrackIsRevivedWithItsId) {
+  const auto idAfterGap = [](double reid_seconds, double reappear_x) {
+    TrackerConfig config;
+    config.max_coast_seconds = 1.0;
+    config.reid_seconds = reid_seconds;
+    Tracker tracker(config);
+    for (int i = 0; i < 10; ++i)  // walking along x at 0.5 m/s
+      tracker.update(frame(0.1 * i, {person(0.05 * i, 0)}), nullptr);
+    for (int i = 10; i < 30; ++i) tracker.update(frame(0.1 * i, {}), nullptr);  // 2 s hidden
+    const ObstacleFrame out = tracker.update(frame(3.0, {person(reappear_x, 0)}), nullptr);
+    return out.obstacles.empty() ? -1 : out.obstacles[0].id;
+  };
+  EXPECT_EQ(idAfterGap(3.0, 1.5), 1);   // 0.45 m + 2.1 s × 0.5 m/s: where it was heading
+  EXPECT_EQ(idAfterGap(0.0, 1.5), 2);   // without: a new track
+  EXPECT_EQ(idAfterGap(3.0, -4.0), 2);  // far from the prediction: a new person
+}
+
+}  // namespace
+}  // namespace lvdot
