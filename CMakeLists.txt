@@ -43,9 +43,20 @@ target_include_directories(lvdot SYSTEM PUBLIC ${OpenCV_INCLUDE_DIRS})
 
 # The command line shell.
 file(GLOB LVDOT_APP_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/apps/*.cpp)
+# `lvdot run` on a bag and `lvdot eval`'s metrics, shared with the Python module (python/):
+# library lvdot_run (it needs lvdot_ros, cmake/ros.cmake).
+set(LVDOT_RUN_SOURCES ${CMAKE_CURRENT_SOURCE_DIR}/apps/bag_run.cpp
+                      ${CMAKE_CURRENT_SOURCE_DIR}/apps/bag_accounting.cpp
+                      ${CMAKE_CURRENT_SOURCE_DIR}/apps/eval_json.cpp)
+list(REMOVE_ITEM LVDOT_APP_SOURCES ${LVDOT_RUN_SOURCES})
+add_library(lvdot_run STATIC ${LVDOT_RUN_SOURCES})
+target_include_directories(lvdot_run PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/apps)
+target_link_libraries(lvdot_run PUBLIC lvdot lvdot_ros nlohmann_json::nlohmann_json
+                                PRIVATE lvdot_options)
 add_executable(lvdot_cli ${LVDOT_APP_SOURCES})
 set_target_properties(lvdot_cli PROPERTIES OUTPUT_NAME lvdot)
-target_link_libraries(lvdot_cli PRIVATE lvdot lvdot_options CLI11::CLI11 nlohmann_json::nlohmann_json)
+target_link_libraries(lvdot_cli PRIVATE lvdot lvdot_run lvdot_options CLI11::CLI11
+                                        nlohmann_json::nlohmann_json)
 
 # The YOLO model ships in models/ and is looked up beside the executable (yolo_detector.hpp):
 # <exe dir>/models in the build tree (a link to the source's), <prefix>/share/lvdot/models
@@ -86,7 +97,8 @@ if(LVDOT_BUILD_TESTS AND LVDOT_CLANG_FORMAT)
        ${CMAKE_CURRENT_SOURCE_DIR}/include/*.hpp ${CMAKE_CURRENT_SOURCE_DIR}/apps/*.cpp
        ${CMAKE_CURRENT_SOURCE_DIR}/apps/*.hpp ${CMAKE_CURRENT_SOURCE_DIR}/tests/*.cpp
        ${CMAKE_CURRENT_SOURCE_DIR}/tests/*.hpp ${CMAKE_CURRENT_SOURCE_DIR}/bench/*.cpp
-       ${CMAKE_CURRENT_SOURCE_DIR}/bench/*.hpp)
+       ${CMAKE_CURRENT_SOURCE_DIR}/bench/*.hpp ${CMAKE_CURRENT_SOURCE_DIR}/python/src/*.cpp
+       ${CMAKE_CURRENT_SOURCE_DIR}/python/src/*.hpp)
   add_test(NAME clang_format COMMAND ${LVDOT_CLANG_FORMAT} --dry-run --Werror ${LVDOT_FORMAT_FILES})
 endif()
 
@@ -97,3 +109,5 @@ find_package(Threads REQUIRED)
 target_link_libraries(lvdot_cli PRIVATE lvdot_ros Threads::Threads)
 # The live ROS1 node, its messages and its integration test.
 include(cmake/ros_node.cmake)
+# The Python module `lvdot` (python/, option LVDOT_PYTHON). Include after cmake/ros.cmake.
+include(cmake/python.cmake)

@@ -1,12 +1,10 @@
 // `lvdot eval`: score tracks.jsonl against truth.json (docs/formats.md §6).
-#include <algorithm>
 #include <iostream>
 #include <memory>
 #include <nlohmann/json.hpp>
 
 #include "commands.hpp"
-#include "lvdot/eval/metrics.hpp"
-#include "lvdot/eval/prediction_error.hpp"
+#include "eval_json.hpp"
 #include "lvdot/eval/report.hpp"
 #include "lvdot/io/tracks_jsonl.hpp"
 #include "lvdot/io/truth_json.hpp"
@@ -30,26 +28,15 @@ int runEval(const EvalArgs& a) {
   if (report.skipped > 0)
     std::cerr << "lvdot eval: skipped " << report.skipped << " malformed line(s) of "
               << report.lines << " in " << a.tracks << "\n";
-  EvalOptions options;
-  options.max_stamp_gap = a.max_gap;
+  EvalRunOptions options;
+  options.max_gap = a.max_gap;
   options.all_obstacles = a.all_obstacles;
-  const EvalResult result = evaluate(truth.frames, tracks, options);
-  const bool paths = std::any_of(tracks.begin(), tracks.end(), [](const ObstacleFrame& f) {
-    return std::any_of(f.obstacles.begin(), f.obstacles.end(),
-                       [](const Obstacle& o) { return !o.prediction.empty(); });
-  });
-  PredictionErrorOptions path_options;
-  path_options.max_stamp_gap = a.max_gap;
-  path_options.all_obstacles = a.all_obstacles;
-  const auto path_errors =
-      paths ? predictionError(truth.frames, tracks, path_options) : std::vector<HorizonError>{};
+  const EvalReport scores = evaluateRun(truth.frames, tracks, options);
   if (a.json) {
-    nlohmann::json j = toJson(result);
-    if (paths) j["prediction"] = toJson(path_errors);
-    std::cout << j.dump(2) << "\n";
+    std::cout << toJson(scores).dump(2) << "\n";
   } else {
-    std::cout << formatTable(result);
-    if (paths) std::cout << formatPredictionTable(path_errors);
+    std::cout << formatTable(scores.result);
+    if (scores.paths) std::cout << formatPredictionTable(scores.path_errors);
   }
   return 0;
 }

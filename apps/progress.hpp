@@ -9,7 +9,8 @@ namespace lvdot::cli {
 
 class Progress {
  public:
-  Progress() : enabled_(isatty(STDERR_FILENO) == 1), start_(Clock::now()), last_(start_) {}
+  explicit Progress(bool wanted = true)
+      : enabled_(wanted && isatty(STDERR_FILENO) == 1), start_(Clock::now()), last_(start_) {}
   ~Progress() { finish(); }
 
   // `fraction` of the input done (0…1) and frames produced so far; redrawn at most 5×/s.

@@ -9,13 +9,6 @@
 
 namespace lvdot::cli {
 
-ros1::BagReaderOptions withImages(ros1::BagReaderOptions options, bool images) {
-  if (!images) return options;
-  if (options.depth == ros1::Use::kIgnore) options.depth = ros1::Use::kIfPresent;
-  if (options.color == ros1::Use::kIgnore) options.color = ros1::Use::kIfPresent;
-  return options;
-}
-
 RunSinks makeRunSinks(const std::string& video, int video_height, const std::string& record,
                       const Config& config, const ros1::BagReader& reader, bool fixed) {
   RunSinks sinks;

@@ -8,10 +8,6 @@
 
 namespace lvdot::cli {
 
-// Reads the camera images the sinks draw into even when the mode does not use them (the
-// pipeline counts and ignores them, so the tracks stay the same).
-ros1::BagReaderOptions withImages(ros1::BagReaderOptions options, bool images);
-
 // The sinks of the run: a video at `video` and a results bag at `record` (each when not
 // empty). The primary camera's color images are drawn into when the bag has them, else its
 // depth frames. Throws std::runtime_error or ros1::BagError naming a file that cannot be

@@ -253,11 +253,14 @@ std::vector<T> readJsonLines(const std::string& path, ReadReport* report, Parse 
 
 }  // namespace
 
-std::string toJsonLine(const ObstacleFrame& frame) {
+json toJson(const ObstacleFrame& frame) {
   json obstacles = json::array();
   for (const Obstacle& o : frame.obstacles) obstacles.push_back(obstacleJson(o));
-  const json j{{"stamp", frame.stamp}, {"frame_id", frame.frame_id}, {"obstacles", obstacles}};
-  return j.dump(-1, ' ', false, json::error_handler_t::replace);
+  return json{{"stamp", frame.stamp}, {"frame_id", frame.frame_id}, {"obstacles", obstacles}};
+}
+
+std::string toJsonLine(const ObstacleFrame& frame) {
+  return toJson(frame).dump(-1, ' ', false, json::error_handler_t::replace);
 }
 
 std::string toDet3dLine(const DetectionFrame& frame, const std::string& frame_id) {
@@ -282,6 +285,10 @@ void TracksWriter::write(const ObstacleFrame& frame) {
   out_ << toJsonLine(frame) << '\n';
   out_.flush();
   if (!out_) throw std::runtime_error("cannot write to " + path_);
+}
+
+ObstacleFrame parseTracksLine(const json& line) {
+  return parseObstacleFrame(line);
 }
 
 std::vector<ObstacleFrame> readTracks(const std::string& path, ReadReport* report) {

@@ -66,6 +66,8 @@ TruthFrame parseFrame(const json& j, std::size_t index) {
   return f;
 }
 
+}  // namespace
+
 Truth parseTruth(const json& j) {
   Truth truth;
   if (!j.is_object()) throw std::runtime_error("not a JSON object");
@@ -75,8 +77,6 @@ Truth parseTruth(const json& j) {
   for (std::size_t i = 0; i < frames.size(); ++i) truth.frames.push_back(parseFrame(frames[i], i));
   return truth;
 }
-
-}  // namespace
 
 void writeTruth(const std::string& path, const std::vector<TruthFrame>& frames, const json& meta) {
   std::ofstream out(path, std::ios::trunc);

@@ -23,6 +23,8 @@ struct ReadReport {
 // round-trip form, so stamps like 1700000000.1234 survive exactly. NaN is written as null
 // (and such a line is rejected by readTracks).
 std::string toJsonLine(const ObstacleFrame& frame);
+// The line as a JSON value (toJsonLine is its dump): for the Python module's dicts.
+nlohmann::json toJson(const ObstacleFrame& frame);
 
 // Appends one line per frame to a new (truncated) file. Each line is flushed as it is
 // written: a crash loses nothing already written.
@@ -42,6 +44,9 @@ class TracksWriter {
 // default when absent but must have the right type when present. `report` may be null.
 // Throws std::runtime_error naming the path if the file cannot be opened.
 std::vector<ObstacleFrame> readTracks(const std::string& path, ReadReport* report = nullptr);
+// One parsed tracks.jsonl line (the Python module's dicts); throws std::runtime_error with
+// a short message (`obstacles[2]: missing "id"`).
+ObstacleFrame parseTracksLine(const nlohmann::json& line);
 
 // Reads det3d.jsonl into boxes (Detection::box and ::visible; no points). Required per
 // line: "stamp", "boxes"; per box: "center", "size". "score" defaults to 1, "class" to

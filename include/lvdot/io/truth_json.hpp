@@ -23,5 +23,7 @@ void writeTruth(const std::string& path, const std::vector<TruthFrame>& frames,
 // Malformed input throws std::runtime_error naming the file and the place, e.g.
 // `truth.json: frames[3].objects[0]: "size" must be 3 numbers`.
 Truth readTruth(const std::string& path);
+// The same from parsed JSON (the Python module's dicts); messages name the place only.
+Truth parseTruth(const nlohmann::json& j);
 
 }  // namespace lvdot
