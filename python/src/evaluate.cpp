@@ -1,9 +1,10 @@
 // lvdot.evaluate: `lvdot eval --json`'s metrics (apps/eval_json.hpp) of frames against the
-// truth.
+// truth, and several runs combined for the batch.
 #include <pybind11/stl.h>
 
 #include "bindings.hpp"
 #include "eval_json.hpp"
+#include "lvdot/eval/report.hpp"
 #include "lvdot/io/tracks_jsonl.hpp"
 #include "lvdot/io/truth_json.hpp"
 
@@ -75,6 +76,40 @@ void bindEvaluate(py::module_& m) {
       py::arg("truth"), py::arg("frames"), py::arg("max_gap"), py::arg("all_obstacles"),
       "`lvdot eval --json`'s metrics of frames (a tracks.jsonl path or its lines as dicts) "
       "against the truth (a truth.json path or its dict).");
+  py::class_<cli::EvalReport>(m, "EvalRun",
+                              "One run's scores, kept in C++ so that runs can be combined.")
+      .def_property_readonly(
+          "metrics", [](const cli::EvalReport& r) { return toPython(toJson(r)); },
+          "The metrics of `lvdot eval --json`.");
+  m.def(
+      "evaluate_run",
+      [](const std::string& truth, const std::string& tracks, double max_gap) {
+        py::gil_scoped_release release;
+        cli::EvalRunOptions options;
+        options.max_gap = max_gap;
+        return cli::evaluateRun(readTruth(truth).frames, readTracks(tracks), options);
+      },
+      py::arg("truth"), py::arg("tracks"), py::arg("max_gap") = 0.06,
+      "Scores a tracks.jsonl against a truth.json (files), for combine_runs.");
+  m.def(
+      "combine_runs",
+      [](const std::vector<std::pair<std::string, const cli::EvalReport*>>& runs) {
+        std::vector<std::pair<std::string, EvalResult>> rows;
+        std::vector<EvalResult> results;
+        for (const auto& [name, report] : runs) {
+          rows.emplace_back(name, report->result);
+          results.push_back(report->result);
+        }
+        py::dict out;
+        if (results.empty()) return out;
+        rows.emplace_back("all", combine(results));
+        out["all"] = toPython(toJson(rows.back().second));
+        out["table"] = formatComparison(rows);
+        return out;
+      },
+      py::arg("runs"),
+      "Runs [(name, EvalRun)] scored as one (counts summed, rates recomputed): {\"all\": "
+      "metrics, \"table\": one row per run and the combined row}.");
 }
 
 }  // namespace lvdot::python
