@@ -92,6 +92,7 @@ class Tracker {
                                                  double stamp) const;
   bool clearForBirth(const Measurement& m) const;
   void mergeDuplicates(std::vector<char>& matched);
+  void dropTracks(const std::vector<char>& drop, std::vector<char>& matched);
   std::vector<std::pair<int, int>> reidentify(const std::vector<Measurement>& meas,
                                               const std::vector<int>& unmatched,
                                               double stamp) const;
