@@ -13,6 +13,7 @@ option(LVDOT_WERROR "Treat compiler warnings as errors" OFF)
 option(LVDOT_SANITIZE "Build with AddressSanitizer and UBSan" OFF)
 option(LVDOT_BUILD_TESTS "Build the test suite" ON)
 option(LVDOT_BUILD_BENCH "Build the benchmarks" ON)
+option(LVDOT_FUZZ "Build the fuzz targets with libFuzzer (clang; cmake/fuzz.cmake)" OFF)
 
 find_package(Eigen3 3.3 REQUIRED NO_MODULE)
 find_package(yaml-cpp REQUIRED)
@@ -98,7 +99,8 @@ if(LVDOT_BUILD_TESTS AND LVDOT_CLANG_FORMAT)
        ${CMAKE_CURRENT_SOURCE_DIR}/apps/*.hpp ${CMAKE_CURRENT_SOURCE_DIR}/tests/*.cpp
        ${CMAKE_CURRENT_SOURCE_DIR}/tests/*.hpp ${CMAKE_CURRENT_SOURCE_DIR}/bench/*.cpp
        ${CMAKE_CURRENT_SOURCE_DIR}/bench/*.hpp ${CMAKE_CURRENT_SOURCE_DIR}/python/src/*.cpp
-       ${CMAKE_CURRENT_SOURCE_DIR}/python/src/*.hpp)
+       ${CMAKE_CURRENT_SOURCE_DIR}/python/src/*.hpp ${CMAKE_CURRENT_SOURCE_DIR}/fuzz/*.cpp
+       ${CMAKE_CURRENT_SOURCE_DIR}/fuzz/*.hpp)
   add_test(NAME clang_format COMMAND ${LVDOT_CLANG_FORMAT} --dry-run --Werror ${LVDOT_FORMAT_FILES})
 endif()
 
@@ -111,3 +113,5 @@ target_link_libraries(lvdot_cli PRIVATE lvdot_ros Threads::Threads)
 include(cmake/ros_node.cmake)
 # The Python module `lvdot` (python/, option LVDOT_PYTHON). Include after cmake/ros.cmake.
 include(cmake/python.cmake)
+# The fuzz targets and their replay tests.
+include(cmake/fuzz.cmake)

@@ -1,0 +1,62 @@
+// fuzz_seed_messages BAG OUT: the seeds of the message targets, cut from a recorded (or
+// simulated) bag of any format: the first messages of each topic, with the wire-format
+// byte in front (fuzz_message.hpp), in OUT/<target>/; CDR messages also bare in OUT/cdr/.
+#include <cstdint>
+#include <exception>
+#include <filesystem>
+#include <fstream>
+#include <iostream>
+#include <map>
+#include <string>
+
+#include "message_source.hpp"
+
+int main(int argc, char** argv) {
+  using namespace lvdot::ros1::detail;
+  if (argc != 3) {
+    std::cerr << "usage: fuzz_seed_messages BAG OUT\n";
+    return 2;
+  }
+  const std::map<std::string, std::string> target_of = {
+      {"sensor_msgs/PointCloud2", "pointcloud2"},
+      {"sensor_msgs/Image", "image"},
+      {"sensor_msgs/CompressedImage", "compressed_image"},
+      {"sensor_msgs/CameraInfo", "camera_info"},
+      {"nav_msgs/Odometry", "odometry"},
+      {"geometry_msgs/PoseStamped", "odometry"},
+      {"tf2_msgs/TFMessage", "tf"}};
+  const std::filesystem::path out = argv[2];
+  const std::string stem = std::filesystem::path(argv[1]).filename().string();
+  try {
+    const auto source = openMessageSource(argv[1]);
+    int written = 0;
+    for (const auto& topic : source->summary().topics) {
+      const auto target = target_of.find(topic.type);
+      if (target == target_of.end()) continue;
+      std::string name = topic.topic;
+      for (char& c : name)
+        if (c == '/') c = '_';
+      int index = 0;
+      for (const RawMessage& raw : source->first(topic.topic, 2)) {
+        const bool cdr = raw.encoding == Encoding::kCdr;
+        const auto write = [&](const std::string& dir, bool prefixed) {
+          std::filesystem::create_directories(out / dir);
+          std::ofstream file(out / dir / (stem + name + "_" + std::to_string(index)),
+                             std::ios::binary);
+          if (prefixed) file.put(cdr ? 1 : 0);
+          file.write(reinterpret_cast<const char*>(raw.bytes),
+                     static_cast<std::streamsize>(raw.size));
+          ++written;
+        };
+        write(target->second, true);
+        if (cdr) write("cdr", false);
+        ++index;
+      }
+    }
+    std::cerr << "fuzz_seed_messages: " << written << " seeds from " << argv[1] << "\n";
+  } catch (const std::exception& e) {
+    std::cerr << "fuzz_seed_messages: " << e.what() << "\n";
+    return 1;
+  }
+  return 0;
+}
