@@ -48,3 +48,11 @@ if(LVDOT_LIBFUZZER OR LVDOT_BUILD_TESTS)
   target_include_directories(lvdot_fuzz_seed_messages PRIVATE ${CMAKE_CURRENT_SOURCE_DIR}/ros/src)
   target_link_libraries(lvdot_fuzz_seed_messages PRIVATE lvdot_ros lvdot lvdot_options)
 endif()
+
+# A few seeded corruptions of each input run through `lvdot` (scripts/corrupt-inputs; CI's
+# scripts/fuzz runs the full 120 per bag under the sanitizers).
+find_program(LVDOT_PYTHON3 python3)
+if(LVDOT_BUILD_TESTS AND LVDOT_PYTHON3)
+  add_test(NAME corrupt_inputs COMMAND ${LVDOT_PYTHON3} ${CMAKE_CURRENT_SOURCE_DIR}/scripts/corrupt-inputs
+                                       $<TARGET_FILE:lvdot_cli> --count 12 --jobs 2)
+endif()
