@@ -1,6 +1,9 @@
 // fuzz_seed_messages BAG OUT: the seeds of the message targets, cut from a recorded (or
 // simulated) bag of any format: the first messages of each topic, with the wire-format
 // byte in front (fuzz_message.hpp), in OUT/<target>/; CDR messages also bare in OUT/cdr/.
+// An MCAP file is also rewritten as MCAP with plain chunks and no CRCs, with and without a
+// summary section (OUT/mcap/): a mutated byte of a compressed or checksummed chunk only
+// reaches the decompressor or the CRC check, these reach the record parser.
 #include <cstdint>
 #include <exception>
 #include <filesystem>
@@ -9,7 +12,32 @@
 #include <map>
 #include <string>
 
+#include "mcap_writer.hpp"
 #include "message_source.hpp"
+
+namespace {
+
+void writePlainMcap(lvdot::ros1::detail::MessageSource& source, const std::string& path,
+                    bool summary) {
+  using namespace lvdot::ros1;
+  mcap::WriterOptions options;
+  options.compression = mcap::Compression::kNone;
+  options.crc = false;
+  options.summary = summary;
+  mcap::Writer writer(path, options);
+  std::vector<std::string> topics;
+  for (const auto& topic : source.summary().topics) topics.push_back(topic.topic);
+  source.stream(topics);
+  while (const auto raw = source.next()) {
+    const detail::Connection& c = *raw->connection;
+    const std::uint16_t channel =
+        writer.channel(c.topic, cdr::ros2Type(c.type), cdr::ros2Definition(c.type));
+    writer.write(channel, static_cast<std::uint64_t>(raw->bag_time * 1e9), raw->bytes, raw->size);
+  }
+  writer.close();
+}
+
+}  // namespace
 
 int main(int argc, char** argv) {
   using namespace lvdot::ros1::detail;
@@ -52,6 +80,14 @@ int main(int argc, char** argv) {
         if (cdr) write("cdr", false);
         ++index;
       }
+    }
+    const std::string ext = std::filesystem::path(argv[1]).extension().string();
+    if (ext == ".mcap") {
+      const std::string plain = std::filesystem::path(argv[1]).stem().string() + "-plain";
+      std::filesystem::create_directories(out / "mcap");
+      writePlainMcap(*source, (out / "mcap" / (plain + ".mcap")).string(), true);
+      writePlainMcap(*source, (out / "mcap" / (plain + "-unindexed.mcap")).string(), false);
+      written += 2;
     }
     std::cerr << "fuzz_seed_messages: " << written << " seeds from " << argv[1] << "\n";
   } catch (const std::exception& e) {
