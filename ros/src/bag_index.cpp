@@ -79,8 +79,10 @@ BagSummary readIndex(const std::string& path) {
     if (!readChunkInfo(file, index, i == 0)) throw error("damaged index (chunk records)");
   BagSummary summary;
   for (const auto& [id, c] : index.connections) {
+    // The topic by name, not the binding: clang 14 cannot capture a structured binding.
+    const std::string& topic = c.topic;
     const auto it = std::find_if(summary.topics.begin(), summary.topics.end(),
-                                 [&](const TopicInfo& t) { return t.topic == c.topic; });
+                                 [&](const TopicInfo& t) { return t.topic == topic; });
     const std::size_t n = index.messages.count(id) ? index.messages.at(id) : 0;
     if (it != summary.topics.end()) {
       it->messages += n;
