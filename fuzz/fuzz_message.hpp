@@ -13,6 +13,9 @@ inline ros1::detail::RawMessage rawMessage(const std::uint8_t* data, std::size_t
                                            const ros1::detail::Connection& connection) {
   ros1::detail::RawMessage raw;
   raw.connection = &connection;
+  // An empty input is an empty ROS1 message; its bytes are somewhere, as a source's are.
+  static const std::uint8_t kNothing[1] = {0};
+  raw.bytes = kNothing;
   if (size == 0) return raw;
   raw.encoding = data[0] % 2 ? ros1::detail::Encoding::kCdr : ros1::detail::Encoding::kRos1;
   raw.bytes = data + 1;

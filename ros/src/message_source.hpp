@@ -105,7 +105,9 @@ class MessageSource {
 // naming the file.
 std::unique_ptr<MessageSource> openMessageSource(const std::string& path);
 
-// ROS deserialization of a message of type M, or CDR's; throws on data too short for it.
+// ROS deserialization of a message of type M, or CDR's. Data too short for it throws
+// ConversionError naming the topic (ROS's own StreamOverrunException says only "Buffer
+// Overrun"), cdr::Truncated for CDR.
 template <typename M>
 M decode(const RawMessage& raw) {
   M message;
@@ -118,7 +120,12 @@ M decode(const RawMessage& raw) {
   }
   ros::serialization::IStream stream(const_cast<std::uint8_t*>(raw.bytes),
                                      static_cast<std::uint32_t>(raw.size));
-  ros::serialization::deserialize(stream, message);
+  try {
+    ros::serialization::deserialize(stream, message);
+  } catch (const ros::serialization::StreamOverrunException&) {
+    throw ConversionError(raw.connection->topic + ": " + raw.connection->type + " message of " +
+                          std::to_string(raw.size) + " bytes ends inside a field");
+  }
   return message;
 }
 
