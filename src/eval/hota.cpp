@@ -72,6 +72,9 @@ std::unordered_map<PairKey, double> globalAlignment(const Sequence& s) {
   std::unordered_map<PairKey, double> potential;
   for (const IndexedFrame& f : s.frames) {
     const Eigen::MatrixXd& sim = *f.similarity;
+    // No truth or no prediction: nothing to align, and Eigen's row sums of an empty matrix
+    // offset its null data pointer (UBSan under clang).
+    if (sim.size() == 0) continue;
     const Eigen::VectorXd rows = sim.rowwise().sum(), cols = sim.colwise().sum().transpose();
     for (Eigen::Index i = 0; i < sim.rows(); ++i) {
       for (Eigen::Index j = 0; j < sim.cols(); ++j) {
