@@ -90,7 +90,8 @@ msg::CompressedImage inverseDepthMessage(const cv::Mat& depth, float quantizatio
   for (int v = 0; v < depth.rows; ++v)
     for (int u = 0; u < depth.cols; ++u) {
       const float z = depth.at<float>(v, u);
-      inv.at<std::uint16_t>(v, u) = z < depth_max ? static_cast<std::uint16_t>(a / z + b) : 0;
+      inv.at<std::uint16_t>(v, u) =
+          z > 0.0f && z < depth_max ? static_cast<std::uint16_t>(a / z + b) : 0;
     }
   return depthMessage("32FC1; compressedDepth png", png(inv), a, b);
 }
