@@ -9,12 +9,22 @@
 #include <malloc.h>
 #endif
 
+// gcc defines __SANITIZE_ADDRESS__ under AddressSanitizer; clang answers __has_feature.
+#if defined(__has_feature)
+#if __has_feature(address_sanitizer)
+#define LVDOT_CLANG_ASAN 1
+#endif
+#endif
+#ifndef LVDOT_CLANG_ASAN
+#define LVDOT_CLANG_ASAN 0
+#endif
+
 namespace {
 
 // The setting must take where it can: a depth frame (1.2 MB) then comes from the heap
 // (and stays mapped once freed), not from a fresh mmap whose pages fault in again.
 TEST(Memory, FramesComeFromTheHeapAfterKeepFreedMemory) {
-#if defined(__SANITIZE_ADDRESS__)
+#if defined(__SANITIZE_ADDRESS__) || LVDOT_CLANG_ASAN
   GTEST_SKIP() << "AddressSanitizer replaces glibc's malloc: mallopt has no effect";
 #elif defined(__GLIBC__)
   ASSERT_TRUE(lvdot::keepFreedMemory());

@@ -17,8 +17,10 @@ inline Cloud facePoints(const Box3& box, Rng& rng) {
   for (double x = std::floor(lo.x() / 0.1) * 0.1 + 0.05; x < hi.x(); x += 0.1)
     for (double z = std::floor(lo.z() / 0.1) * 0.1 + 0.05; z < hi.z(); z += 0.1) {
       if (x < lo.x() || z < lo.z() || rng.bernoulli(0.2)) continue;
-      pts.emplace_back(x + rng.uniform(-0.03, 0.03), lo.y() + rng.normal(0, 0.01),
-                       z + rng.uniform(-0.03, 0.03));
+      // Sequenced draws, last first: the order gcc evaluated these arguments in.
+      const double dz = rng.uniform(-0.03, 0.03);
+      const double dy = rng.normal(0, 0.01);
+      pts.emplace_back(x + rng.uniform(-0.03, 0.03), lo.y() + dy, z + dz);
     }
   return pts;
 }
@@ -46,7 +48,9 @@ inline Frame makeFrame(double stamp, const std::vector<Object>& objects, Rng& rn
   f.scene = wall(rng);
   for (const Object& o : objects) {
     Detection d;
-    const Eigen::Vector3d noise(rng.normal(0, sigma), rng.normal(0, sigma), rng.normal(0, sigma));
+    const double nz = rng.normal(0, sigma);  // sequenced, last first (as gcc evaluated them)
+    const double ny = rng.normal(0, sigma);
+    const Eigen::Vector3d noise(rng.normal(0, sigma), ny, nz);
     d.box = Box3{o.center + noise, kPersonSize + Eigen::Vector3d::Constant(rng.normal(0, sigma))};
     d.points = facePoints(Box3{o.center, kPersonSize}, rng);
     d.visible = boundingBox(d.points);

@@ -81,9 +81,11 @@ DetectionFrame BoxDetector::detect(const TruthFrame& truth, const Eigen::Vector3
         range > options_.max_range)
       continue;
     const double sigma = options_.center_sigma + options_.center_sigma_per_m * range;
-    const Eigen::Vector3d center =
-        o.box.center + Eigen::Vector3d(rng_.normal(0.0, sigma), rng_.normal(0.0, sigma),
-                                       rng_.normal(0.0, 0.5 * sigma));
+    // Sequenced draws, last axis first (the order the detector first drew them in).
+    const double dz = rng_.normal(0.0, 0.5 * sigma);
+    const double dy = rng_.normal(0.0, sigma);
+    const double dx = rng_.normal(0.0, sigma);
+    const Eigen::Vector3d center = o.box.center + Eigen::Vector3d(dx, dy, dz);
     Eigen::Vector3d size = o.box.size;
     for (int a = 0; a < 3; ++a)
       size[a] *= std::max(0.3, 1.0 + rng_.normal(0.0, options_.size_sigma));

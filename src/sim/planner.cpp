@@ -140,7 +140,8 @@ Eigen::Vector2d Planner::sampleGoal(const WalkerSpec& s, const Eigen::Vector2d& 
   // Half the goals lie across the room's centre from the walker, so paths cross there.
   const Eigen::Vector2d centre = 0.5 * (room.min + room.max);
   if (rng_.bernoulli(0.5)) {
-    const Eigen::Vector2d noise(rng_.normal(0, 1.0), rng_.normal(0, 1.0));
+    const double ny = rng_.normal(0, 1.0);  // sequenced, y first: the order first used
+    const Eigen::Vector2d noise(rng_.normal(0, 1.0), ny);
     const Eigen::Vector2d m = Eigen::Vector2d::Constant(s.radius + cfg_.obstacle_margin);
     return (2.0 * centre - from + noise).cwiseMax(room.min + m).cwiseMin(room.max - m);
   }

@@ -62,6 +62,19 @@ void placeRobot(World& w, const PresetSpec& spec, Rng& rng) {
   r.yaw = rng.uniform(-0.15, 0.15);
 }
 
+// Random sizes, their draws sequenced (a constructor's arguments are evaluated in an order
+// the compiler picks): last axis first, the order the scenes were first made in.
+Eigen::Vector3d lowBoxSize(Rng& rng) {
+  const double z = rng.uniform(0.4, 0.9);
+  return {rng.uniform(0.4, 0.8), 0.45, z};
+}
+
+Eigen::Vector3d smallBoxSize(Rng& rng) {
+  const double z = rng.uniform(0.3, 0.9);
+  const double y = rng.uniform(0.3, 0.7);
+  return {rng.uniform(0.3, 0.7), y, z};
+}
+
 // Clutter keeps the robot's surroundings free and leaves walkable gaps between items.
 bool clutterFits(const World& w, const Footprint& f, bool against_wall) {
   if (!against_wall && wallClearance(f, w.room.min, w.room.max) < 0.7) return false;
@@ -106,10 +119,8 @@ void placeClutter(World& w, const PresetSpec& spec, Rng& rng) {
     const Eigen::Vector2d p(rng.uniform(w.room.min.x(), w.room.max.x()),
                             rng.uniform(w.room.min.y(), w.room.max.y()));
     if (spec.corridor || kind < 0.25) {  // shelf or low box against a wall
-      StaticBox b = againstWall(
-          w, rng,
-          kind < 0.5 ? Eigen::Vector3d(1.5, 0.4, 1.8)
-                     : Eigen::Vector3d(rng.uniform(0.4, 0.8), 0.45, rng.uniform(0.4, 0.9)));
+      StaticBox b =
+          againstWall(w, rng, kind < 0.5 ? Eigen::Vector3d(1.5, 0.4, 1.8) : lowBoxSize(rng));
       if (kind >= 0.5) b.kind = "box";
       if (!clutterFits(w, Footprint::of(b.box), true)) continue;
       w.boxes.push_back(b);
@@ -119,9 +130,7 @@ void placeClutter(World& w, const PresetSpec& spec, Rng& rng) {
       w.cylinders.push_back({"pillar", c});
     } else {
       const bool table = kind < 0.8;
-      Eigen::Vector3d size = table ? Eigen::Vector3d(1.2, 0.8, 0.75)
-                                   : Eigen::Vector3d(rng.uniform(0.3, 0.7), rng.uniform(0.3, 0.7),
-                                                     rng.uniform(0.3, 0.9));
+      Eigen::Vector3d size = table ? Eigen::Vector3d(1.2, 0.8, 0.75) : smallBoxSize(rng);
       if (rng.bernoulli(0.5)) std::swap(size.x(), size.y());
       const Box3 box{Eigen::Vector3d(p.x(), p.y(), 0.5 * size.z()), size};
       if (!clutterFits(w, Footprint::of(box), false)) continue;
