@@ -97,7 +97,7 @@ Truth readTruth(const std::string& path) {
   json j;
   try {
     j = json::parse(text.str());
-  } catch (const json::parse_error& e) {
+  } catch (const json::exception& e) {  // parse_error, or out_of_range: a number too large
     throw std::runtime_error(path + ": not valid JSON (" + e.what() + ")");
   }
   try {
