@@ -48,14 +48,13 @@ std::vector<std::pair<int, int>> Tracker::match(const std::vector<Measurement>& 
   candidates.reserve(tracks.size());
   for (const int i : tracks) {
     const Track& t = tracks_[static_cast<std::size_t>(i)];
-    candidates.push_back(
-        TrackCandidate{t.expected(), t.velocity().norm(), t.missed(), stamp - t.lastHit()});
+    candidates.push_back(candidateOf(t, stamp));
   }
   std::vector<FeatureInput> inputs;
   inputs.reserve(detections.size());
   for (const int j : detections) {
     const Measurement& m = meas[static_cast<std::size_t>(j)];
-    inputs.push_back(FeatureInput{m.box.center, m.box.size, m.num_points, m.spread, m.cls});
+    inputs.push_back(featureOf(m));
   }
   std::vector<std::pair<int, int>> pairs;
   for (const auto& [ti, dj] : associate(association_, candidates, inputs, dt))

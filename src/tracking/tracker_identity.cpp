@@ -47,13 +47,11 @@ std::vector<std::pair<int, int>> Tracker::reidentify(const std::vector<Measureme
                                                      double stamp) const {
   if (lost_.empty() || unmatched.empty()) return {};
   std::vector<TrackCandidate> candidates;
-  for (const Track& t : lost_)
-    candidates.push_back(
-        TrackCandidate{t.expected(), t.velocity().norm(), t.missed(), stamp - t.lastHit()});
+  for (const Track& t : lost_) candidates.push_back(candidateOf(t, stamp));
   std::vector<FeatureInput> inputs;
   for (const int j : unmatched) {
     const Measurement& m = meas[static_cast<std::size_t>(j)];
-    inputs.push_back(FeatureInput{m.box.center, m.box.size, m.num_points, m.spread, m.cls});
+    inputs.push_back(featureOf(m));
   }
   std::vector<std::pair<int, int>> pairs;
   for (const auto& [li, uj] : associate(association_, candidates, inputs, 0.0))

@@ -22,6 +22,10 @@ struct Measurement {
   std::string cls;
 };
 Measurement measure(const Detection& detection);
+// What the association compares of a measurement.
+inline FeatureInput featureOf(const Measurement& m) {
+  return FeatureInput{m.box.center, m.box.size, m.num_points, m.spread, m.cls};
+}
 // Finite centre and finite, non-negative size: anything else cannot be tracked.
 bool trackable(const Measurement& m);
 

@@ -70,6 +70,11 @@ struct TrackerConfig {
   double path_window_s = 0.3;
 };
 
+// What the association needs to know of a track at `stamp`.
+inline TrackCandidate candidateOf(const Track& t, double stamp) {
+  return TrackCandidate{t.expected(), t.velocity().norm(), t.missed(), stamp - t.lastHit()};
+}
+
 class Tracker {
  public:
   explicit Tracker(const TrackerConfig& config = {}, const AssociationConfig& association = {},
