@@ -75,7 +75,8 @@ void BM_Ensemble(benchmark::State& state) {
     d.visible = d.box;
     d.points.assign(100, d.box.center.cast<float>());
     lvdot::Detection u = d;
-    u.box.center += Eigen::Vector3d(rng.uniform(-0.1, 0.1), rng.uniform(-0.1, 0.1), 0.0);
+    const double dx = rng.uniform(-0.1, 0.1);  // sequenced: arguments' order is unspecified
+    u.box.center += Eigen::Vector3d(dx, rng.uniform(-0.1, 0.1), 0.0);
     u.points.clear();
     dbscan.push_back(std::move(d));
     udepth.push_back(std::move(u));

@@ -17,7 +17,8 @@ Cloud personPoints(const Eigen::Vector3d& c, Rng& rng) {
   for (double z = 0.1; z < 1.7; z += 0.1)
     for (int a = -2; a <= 2; ++a) {
       const double angle = 3.14159265 + a * 0.35;
-      pts.emplace_back(static_cast<float>(c.x() + 0.25 * std::cos(angle) + rng.normal(0, 0.01)),
+      const double dx = rng.normal(0, 0.01);  // sequenced: arguments' order is unspecified
+      pts.emplace_back(static_cast<float>(c.x() + 0.25 * std::cos(angle) + dx),
                        static_cast<float>(c.y() + 0.25 * std::sin(angle) + rng.normal(0, 0.01)),
                        static_cast<float>(z));
     }
@@ -47,7 +48,8 @@ FusionInput makeInput(int n) {
     const Eigen::Vector3d c(2.0 + 1.0 * (i / 5), -2.0 + 1.0 * (i % 5), 0.0);
     in.lidar.push_back(detectionOf(personPoints(c, rng), kFromLidar));
     if (i % 5 != 4) {
-      const Eigen::Vector3d shift(rng.normal(0, 0.05), rng.normal(0, 0.05), 0.0);
+      const double dx = rng.normal(0, 0.05);  // sequenced
+      const Eigen::Vector3d shift(dx, rng.normal(0, 0.05), 0.0);
       in.visual.push_back(detectionOf(personPoints(c + shift, rng), kFromDepth));
     }
     if (auto rect = view.camera.projectBox(in.lidar.back().box, view.world_to_camera))

@@ -22,7 +22,8 @@ Cloud obstaclePoints(const Eigen::Vector3d& c, Rng& rng) {
   for (int i = 0; i < 5; ++i)
     for (int k = 0; k < 13; ++k) {
       if (rng.bernoulli(0.2)) continue;
-      pts.emplace_back(c.x() - 0.2 + 0.1 * i + rng.uniform(-0.02, 0.02), c.y() - 0.25,
+      const double dx = rng.uniform(-0.02, 0.02);  // sequenced: arguments' order is unspecified
+      pts.emplace_back(c.x() - 0.2 + 0.1 * i + dx, c.y() - 0.25,
                        c.z() - 0.6 + 0.1 * k + rng.uniform(-0.02, 0.02));
     }
   return pts;
@@ -53,8 +54,10 @@ Scenario makeScenario(int obstacles) {
       scene.insert(scene.end(), d.points.begin(), d.points.end());
       frame.detections.push_back(std::move(d));
     }
-    while (static_cast<int>(scene.size()) < kScenePoints)  // background: floor-level clutter
-      scene.emplace_back(rng.uniform(-10, 10), rng.uniform(-10, 10), rng.uniform(0, 0.2));
+    while (static_cast<int>(scene.size()) < kScenePoints) {  // background: floor-level clutter
+      const double x = rng.uniform(-10, 10), y = rng.uniform(-10, 10);  // sequenced
+      scene.emplace_back(x, y, rng.uniform(0, 0.2));
+    }
     s.frames.push_back(std::move(frame));
     s.scenes.push_back(std::move(scene));
   }

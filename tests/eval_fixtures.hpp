@@ -61,12 +61,14 @@ inline std::pair<std::vector<TruthFrame>, std::vector<ObstacleFrame>> randomScen
     TruthFrame tf{100.0 + 0.1 * k, {}};
     ObstacleFrame of = outputFrame(tf.stamp + rng.uniform(-0.03, 0.03), {});
     for (int i = 0; i < 6; ++i) {
-      const Box3 b{Eigen::Vector3d(2.0 * i + rng.uniform(-0.3, 0.3), rng.uniform(-1, 1), 0.85),
+      const double y = rng.uniform(-1, 1);  // sequenced, y first: the order first drawn in
+      const Box3 b{Eigen::Vector3d(2.0 * i + rng.uniform(-0.3, 0.3), y, 0.85),
                    Eigen::Vector3d(0.5, 0.5, 1.7)};
       tf.objects.push_back(object(i, b));
       if (rng.bernoulli(0.15)) continue;
       Box3 p = b;
-      p.center += Eigen::Vector3d(rng.normal(0, 0.12), rng.normal(0, 0.12), rng.normal(0, 0.1));
+      const double dz = rng.normal(0, 0.1), dy = rng.normal(0, 0.12);  // sequenced, z first
+      p.center += Eigen::Vector3d(rng.normal(0, 0.12), dy, dz);
       p.size = p.size.cwiseProduct(Eigen::Vector3d::Constant(1.0 + rng.normal(0, 0.1)));
       of.obstacles.push_back(prediction(i, p));
     }

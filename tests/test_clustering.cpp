@@ -5,15 +5,18 @@
 #include "lvdot/core/dbscan.hpp"
 #include "lvdot/core/rng.hpp"
 #include "lvdot/core/voxel_filter.hpp"
+#include "random_fixtures.hpp"
 
 using namespace lvdot;
 
 namespace {
 Cloud blob(const Eigen::Vector3f& c, int n, float spread, Rng& rng) {
   Cloud out;
-  for (int i = 0; i < n; ++i)
-    out.emplace_back(c + Eigen::Vector3f(rng.uniform(-spread, spread), rng.uniform(-spread, spread),
-                                         rng.uniform(-spread, spread)));
+  for (int i = 0; i < n; ++i) {
+    // Sequenced, z first: the order the fixture was first drawn in.
+    const auto z = rng.uniform(-spread, spread), y = rng.uniform(-spread, spread);
+    out.emplace_back(c + Eigen::Vector3f(rng.uniform(-spread, spread), y, z));
+  }
   return out;
 }
 }  // namespace
@@ -45,8 +48,7 @@ TEST(Clustering, DbscanRadiusIsADistanceNotSquared) {
 TEST(Clustering, DbscanMatchesBruteForceOnRandomCloud) {
   Rng rng(3);
   Cloud pts;
-  for (int i = 0; i < 800; ++i)
-    pts.emplace_back(rng.uniform(-3, 3), rng.uniform(-3, 3), rng.uniform(0, 1));
+  for (int i = 0; i < 800; ++i) pts.push_back(test::randomPoint(rng, -3, 3, 0, 1));
   const DbscanConfig cfg{0.35, 6};
   const auto labels = dbscan(pts, cfg);
   // Brute force: core points, and every core point's core neighbours share its label;
@@ -97,8 +99,7 @@ TEST(Clustering, VoxelDownsampleAveragesPerVoxel) {
 TEST(Clustering, CapPointsHonoursTheCap) {
   Rng rng(5);
   Cloud pts;
-  for (int i = 0; i < 20000; ++i)
-    pts.emplace_back(rng.uniform(-10, 10), rng.uniform(-10, 10), rng.uniform(0, 2));
+  for (int i = 0; i < 20000; ++i) pts.push_back(test::randomPoint(rng, -10, 10, 0, 2));
   EXPECT_LE(capPoints(pts, 0.1, 3000).size(), 3000u);
   EXPECT_GT(capPoints(pts, 0.1, 3000).size(), 1000u);  // not needlessly coarse
   const Cloud few(pts.begin(), pts.begin() + 100);

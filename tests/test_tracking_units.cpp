@@ -13,6 +13,7 @@
 #include "lvdot/tracking/kalman_filter.hpp"
 #include "lvdot/tracking/neighbor_grid.hpp"
 #include "lvdot/tracking/track.hpp"
+#include "random_fixtures.hpp"
 
 using namespace lvdot;
 
@@ -128,7 +129,8 @@ TEST(TrackingKalman, ConvergesWithNoise) {
   Rng rng(7);
   const Eigen::Vector3d v(0.8, 0.6, 0.0), p0(0, 0, 0.85);
   auto noisy = [&](const Eigen::Vector3d& p) {
-    return at(p + Eigen::Vector3d(rng.normal(0, 0.05), rng.normal(0, 0.05), rng.normal(0, 0.05)));
+    const double dz = rng.normal(0, 0.05), dy = rng.normal(0, 0.05);  // sequenced, z first
+    return at(p + Eigen::Vector3d(rng.normal(0, 0.05), dy, dz));
   };
   Track track(1, noisy(p0), 0.0, KalmanConfig{}, 10);
   for (int i = 1; i <= 80; ++i) {
@@ -177,9 +179,8 @@ TEST(TrackingNeighborGrid, HandCases) {
 TEST(TrackingNeighborGrid, MatchesBruteForce) {
   Rng rng(11);
   Cloud cloud(2000), queries(500);
-  for (Point& p : cloud) p = Point(rng.uniform(-3, 3), rng.uniform(-3, 3), rng.uniform(0, 2));
-  for (Point& p : queries)
-    p = Point(rng.uniform(-3.2, 3.2), rng.uniform(-3.2, 3.2), rng.uniform(-0.2, 2.2));
+  for (Point& p : cloud) p = test::randomPoint(rng, -3, 3, 0, 2);
+  for (Point& p : queries) p = test::randomPoint(rng, -3.2, 3.2, -0.2, 2.2);
   const NeighborGrid grid(cloud, 0.15);
   int hits = 0;
   for (const Point& q : queries) {

@@ -64,9 +64,12 @@ void BoxDetector::addClutter(const Eigen::Vector3d& sensor, DetectionFrame& out)
     c.y() += rng_.normal(0.0, options_.center_sigma);
     out.detections.push_back(box(c, site.size, options_.clutter_score + rng_.uniform(-0.1, 0.1)));
   }
-  for (int k = poisson(options_.random_fp_per_frame, rng_); k > 0; --k)
-    out.detections.push_back(box(around(sensor, options_.clutter_radius, rng_), personSize(rng_),
-                                 options_.random_fp_score + rng_.uniform(-0.1, 0.1)));
+  for (int k = poisson(options_.random_fp_per_frame, rng_); k > 0; --k) {
+    // Sequenced draws, last argument first (the order they were first drawn in).
+    const double score = options_.random_fp_score + rng_.uniform(-0.1, 0.1);
+    const Eigen::Vector3d size = personSize(rng_);
+    out.detections.push_back(box(around(sensor, options_.clutter_radius, rng_), size, score));
+  }
 }
 
 DetectionFrame BoxDetector::detect(const TruthFrame& truth, const Eigen::Vector3d& sensor) {

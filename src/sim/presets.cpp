@@ -56,9 +56,10 @@ void placeRobot(World& w, const PresetSpec& spec, Rng& rng) {
   const double back_off = spec.corridor ? length / 3.0 : 1.2;
   const double half_w = 0.5 * (w.room.max.y() - w.room.min.y());
   r.mode = RobotMotion::Mode::kHover;
-  r.home = Eigen::Vector3d(w.room.min.x() + back_off,
-                           rng.uniform(-0.3, 0.3) * std::max(0.0, half_w - 1.0),
-                           rng.uniform(0.95, 1.05));
+  // Sequenced draws, last axis first (the order the scenes were first made in).
+  const double z = rng.uniform(0.95, 1.05);
+  const double y = rng.uniform(-0.3, 0.3) * std::max(0.0, half_w - 1.0);
+  r.home = Eigen::Vector3d(w.room.min.x() + back_off, y, z);
   r.yaw = rng.uniform(-0.15, 0.15);
 }
 
@@ -101,8 +102,8 @@ StaticBox againstWall(const World& w, Rng& rng, const Eigen::Vector3d& size_alon
   const bool x_wall = wall < 2;  // walls at y = min / max run along x
   const Eigen::Vector3d size =
       x_wall ? size_along : Eigen::Vector3d(size_along.y(), size_along.x(), size_along.z());
-  Eigen::Vector3d c(rng.uniform(w.room.min.x() + 1.0, w.room.max.x() - 1.0),
-                    rng.uniform(w.room.min.y() + 1.0, w.room.max.y() - 1.0), 0.5 * size.z());
+  const double y = rng.uniform(w.room.min.y() + 1.0, w.room.max.y() - 1.0);  // y first
+  Eigen::Vector3d c(rng.uniform(w.room.min.x() + 1.0, w.room.max.x() - 1.0), y, 0.5 * size.z());
   const double gap = 0.02;
   if (wall == 0) c.y() = w.room.min.y() + 0.5 * size.y() + gap;
   if (wall == 1) c.y() = w.room.max.y() - 0.5 * size.y() - gap;
@@ -116,8 +117,8 @@ void placeClutter(World& w, const PresetSpec& spec, Rng& rng) {
   int placed = 0;
   for (int attempt = 0; attempt < 400 && placed < count; ++attempt) {
     const double kind = rng.uniform();
-    const Eigen::Vector2d p(rng.uniform(w.room.min.x(), w.room.max.x()),
-                            rng.uniform(w.room.min.y(), w.room.max.y()));
+    const double y = rng.uniform(w.room.min.y(), w.room.max.y());  // y first
+    const Eigen::Vector2d p(rng.uniform(w.room.min.x(), w.room.max.x()), y);
     if (spec.corridor || kind < 0.25) {  // shelf or low box against a wall
       StaticBox b =
           againstWall(w, rng, kind < 0.5 ? Eigen::Vector3d(1.5, 0.4, 1.8) : lowBoxSize(rng));
