@@ -6,7 +6,7 @@
 # fuzz_replay_<target> runs the committed seeds (fuzz/corpus/<target>) and every input that
 # ever crashed (tests/fuzz_regressions/<target>) through the target.
 set(LVDOT_FUZZ_TARGETS bag mcap db3 cdr pointcloud2 image compressed_image camera_info odometry tf
-                       config_yaml det2d det3d truth)
+                       config_yaml det2d det3d truth livox)
 set(LVDOT_LIBFUZZER OFF)
 if(LVDOT_FUZZ AND CMAKE_CXX_COMPILER_ID MATCHES "Clang")
   set(LVDOT_LIBFUZZER ON)

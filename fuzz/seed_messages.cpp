@@ -1,6 +1,8 @@
 // fuzz_seed_messages BAG OUT: the seeds of the message targets, cut from a recorded (or
 // simulated) bag of any format: the first messages of each topic, with the wire-format
 // byte in front (fuzz_message.hpp), in OUT/<target>/; CDR messages also bare in OUT/cdr/.
+// Each PointCloud2 scan is also written as a Livox CustomMsg (OUT/livox/: ROS1, ROS1 with
+// its definition in front, CDR), as the Livox drivers record the same points.
 // An MCAP file is also rewritten as MCAP with plain chunks and no CRCs, with and without a
 // summary section (OUT/mcap/): a mutated byte of a compressed or checksummed chunk only
 // reaches the decompressor or the CRC check, these reach the record parser.
@@ -12,6 +14,8 @@
 #include <map>
 #include <string>
 
+#include "cdr_msgs.hpp"
+#include "lvdot_ros/pointcloud.hpp"
 #include "mcap_writer.hpp"
 #include "message_source.hpp"
 
@@ -35,6 +39,47 @@ void writePlainMcap(lvdot::ros1::detail::MessageSource& source, const std::strin
     writer.write(channel, static_cast<std::uint64_t>(raw->bag_time * 1e9), raw->bytes, raw->size);
   }
   writer.close();
+}
+
+// The scan's points as livox_ros_driver2 records them, 1 µs apart.
+lvdot::ros1::livox::CustomMsg2 customMsgOf(const lvdot::ros1::msg::PointCloud2& cloud) {
+  using namespace lvdot::ros1;
+  livox::CustomMsg2 m;
+  m.header = cloud.header;
+  m.timebase = cloud.header.stamp.toNSec();
+  for (const lvdot::Point& p : toLidarScan(cloud, "/seed").points) {
+    livox::CustomPoint q;
+    q.offset_time = static_cast<std::uint32_t>(1000 * m.points.size());
+    q.x = p.x();
+    q.y = p.y();
+    q.z = p.z();
+    q.line = static_cast<std::uint8_t>(m.points.size() % 4);
+    m.points.push_back(q);
+  }
+  m.point_num = static_cast<std::uint32_t>(m.points.size());
+  return m;
+}
+
+// The livox target's seeds (fuzz_livox.cpp's input layout) of one scan.
+void writeLivoxSeeds(const lvdot::ros1::msg::PointCloud2& cloud, const std::filesystem::path& out,
+                     const std::string& name) {
+  using namespace lvdot::ros1;
+  const livox::CustomMsg2 m = customMsgOf(cloud);
+  std::vector<std::uint8_t> ros1(ros::serialization::serializationLength(m));
+  ros::serialization::OStream stream(ros1.data(), static_cast<std::uint32_t>(ros1.size()));
+  ros::serialization::serialize(stream, m);
+  const std::string definition = livox::customMsgDefinition("livox_ros_driver2");
+  std::filesystem::create_directories(out / "livox");
+  const auto write = [&](const std::string& suffix, const std::string& prefix,
+                         const std::vector<std::uint8_t>& bytes) {
+    std::ofstream file(out / "livox" / (name + suffix), std::ios::binary);
+    file.write(prefix.data(), static_cast<std::streamsize>(prefix.size()));
+    file.write(reinterpret_cast<const char*>(bytes.data()),
+               static_cast<std::streamsize>(bytes.size()));
+  };
+  write("_ros1", std::string(2, '\0'), ros1);
+  write("_definition", std::string("\0\1", 2) + definition + '\0', ros1);
+  write("_cdr", std::string(1, '\1'), cdr::write(m));
 }
 
 }  // namespace
@@ -78,6 +123,11 @@ int main(int argc, char** argv) {
         };
         write(target->second, true);
         if (cdr) write("cdr", false);
+        if (target->second == "pointcloud2") {
+          writeLivoxSeeds(decode<lvdot::ros1::msg::PointCloud2>(raw), out,
+                          stem + name + "_" + std::to_string(index));
+          written += 3;
+        }
         ++index;
       }
     }

@@ -211,6 +211,25 @@ std::vector<std::uint8_t> write(const msg::PoseStamped& m, bool big) {
 std::vector<std::uint8_t> write(const msg::TFMessage& m, bool big) {
   return writeAll(m, big);
 }
+std::vector<std::uint8_t> write(const livox::CustomMsg2& m, bool big) {
+  Writer out(big);
+  io(out, const_cast<msg::Header&>(m.header));
+  out(m.timebase);
+  out(m.point_num);
+  out(m.lidar_id);
+  out.array(m.rsvd.data(), 3);
+  out.count(static_cast<std::uint32_t>(m.points.size()));
+  for (const livox::CustomPoint& p : m.points) {
+    out(p.offset_time);
+    out(p.x);
+    out(p.y);
+    out(p.z);
+    out(p.reflectivity);
+    out(p.tag);
+    out(p.line);
+  }
+  return out.take();
+}
 
 ImageView readImage(const std::uint8_t* data, std::size_t size, const std::string& topic) {
   try {

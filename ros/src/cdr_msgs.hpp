@@ -8,6 +8,7 @@
 #include <vector>
 
 #include "lvdot_ros/image.hpp"
+#include "lvdot_ros/livox_msg.hpp"
 #include "lvdot_ros/msgs.hpp"
 
 namespace lvdot::ros1::cdr {
@@ -30,6 +31,8 @@ std::vector<std::uint8_t> write(const msg::CameraInfo& m, bool big_endian = fals
 std::vector<std::uint8_t> write(const msg::Odometry& m, bool big_endian = false);
 std::vector<std::uint8_t> write(const msg::PoseStamped& m, bool big_endian = false);
 std::vector<std::uint8_t> write(const msg::TFMessage& m, bool big_endian = false);
+// The livox_ros_driver2 layout livoxToRos1 reads.
+std::vector<std::uint8_t> write(const livox::CustomMsg2& m, bool big_endian = false);
 
 // A sensor_msgs/msg/Image read in place (the pixels pointed to, not copied). Throws
 // ConversionError naming `topic`.

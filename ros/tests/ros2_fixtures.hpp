@@ -7,34 +7,12 @@
 
 #include "bag_source.hpp"
 #include "cdr.hpp"
+#include "cdr_msgs.hpp"
 #include "db3_writer.hpp"
 #include "lvdot_ros/livox_msg.hpp"
 #include "mcap_writer.hpp"
 
 namespace lvdot::ros1::testing {
-
-// A livox_ros_driver2/msg/CustomMsg in CDR.
-inline std::vector<std::uint8_t> livoxCdr(const livox::CustomMsg2& m, bool big_endian) {
-  cdr::Writer out(big_endian);
-  out(static_cast<std::int32_t>(m.header.stamp.sec));
-  out(m.header.stamp.nsec);
-  out(m.header.frame_id);
-  out(m.timebase);
-  out(m.point_num);
-  out(m.lidar_id);
-  out.array(m.rsvd.data(), 3);
-  out.count(static_cast<std::uint32_t>(m.points.size()));
-  for (const livox::CustomPoint& p : m.points) {
-    out(p.offset_time);
-    out(p.x);
-    out(p.y);
-    out(p.z);
-    out(p.reflectivity);
-    out(p.tag);
-    out(p.line);
-  }
-  return out.take();
-}
 
 inline const char kLivoxRos2Definition[] =
     "std_msgs/Header header\nuint64 timebase\nuint32 point_num\nuint8 lidar_id\n"
@@ -55,7 +33,7 @@ inline std::vector<std::uint8_t> toCdr(const detail::RawMessage& raw, bool big) 
     return cdr::write(detail::decode<msg::PoseStamped>(raw), big);
   if (type == "tf2_msgs/TFMessage") return cdr::write(detail::decode<msg::TFMessage>(raw), big);
   if (type == "livox_ros_driver2/CustomMsg")
-    return livoxCdr(detail::decode<livox::CustomMsg2>(raw), big);
+    return cdr::write(detail::decode<livox::CustomMsg2>(raw), big);
   throw std::runtime_error("toCdr: no CDR form for " + type);
 }
 

@@ -154,7 +154,7 @@ TEST(Ros2Cdr, LivoxCustomMsgReadsAsTheRos1Decoder) {
   }
   const LivoxDecoder decoder(cdr::kLivoxDefinition, "/livox/lidar");
   for (const bool big : {false, true}) {
-    const std::vector<std::uint8_t> b = livoxCdr(m, big);
+    const std::vector<std::uint8_t> b = cdr::write(m, big);
     const std::vector<std::uint8_t> ros1 = cdr::livoxToRos1(b.data(), b.size());
     const LidarScan scan = decoder.decode(ros1.data(), ros1.size());
     ASSERT_EQ(scan.points.size(), 3u);
