@@ -47,6 +47,15 @@ TEST(Config, RejectsUnknownKeysNamingThem) {
   EXPECT_NE(errorOf("lidarr: {}\n").find("unknown key"), std::string::npos);
 }
 
+// YAML's complex keys ("? [a, b]") and empty ones: a ConfigError naming where, not
+// yaml-cpp's conversion error (found by the config_yaml fuzz target).
+TEST(Config, RejectsKeysThatAreNotNames) {
+  EXPECT_EQ(errorOf("lidar:\n  ? [a, b]\n  : 1\n"),
+            "lidar | test.yaml: lidar: a key must be a name, got a list at line 2");
+  EXPECT_EQ(errorOf("tracker:\n  ~: 1\n"),
+            "tracker | test.yaml: tracker: a key must be a name, got nothing at line 2");
+}
+
 // The windows that counted frames are durations in seconds now: each old key is rejected,
 // naming the key that replaced it, and the replacement loads.
 TEST(Config, RejectsFrameCountKeysNamingTheirReplacement) {

@@ -142,7 +142,12 @@ class Loader {
   void checkUnknown() const {
     const Level& level = stack_.back();
     for (const auto& kv : level.node) {
-      const std::string k = kv.first.as<std::string>();
+      // YAML allows a list or a map as a key ("? [a]: 1"); no configuration key is one.
+      if (!kv.first.IsScalar())
+        throw ConfigError(level.key.empty() ? "(top level)" : level.key,
+                          "a key must be a name, got " + describe(kv.first) + " at line " +
+                              std::to_string(kv.first.Mark().line + 1));
+      const std::string k = kv.first.Scalar();
       if (level.seen.count(k)) continue;
       const std::string key = level.key.empty() ? k : level.key + "." + k;
       throw ConfigError(key, "unknown key" + movedHint(key));
