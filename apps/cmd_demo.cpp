@@ -78,7 +78,7 @@ int runAblation(const DemoOptions& o) {
   nlohmann::json report = nlohmann::json::object();
   for (const Mode mode : {Mode::kCamera, Mode::kLidar, Mode::kFused}) {
     const ScenarioRun run = runScenario(config, o.scenario, o.seed, mode, o.duration);
-    const EvalResult metrics = evaluate(run.truth, run.frames, EvalOptions{});
+    const EvalResult metrics = evaluateScored(run.truth, run.scored, EvalOptions{});
     rows.emplace_back(toString(mode), metrics);
     report[toString(mode)] = {{"metrics", toJson(metrics)}, {"timing", toJson(run.timings)}};
   }
@@ -104,7 +104,7 @@ int runDemo(const DemoOptions& o) {
   const std::vector<TruthFrame>& truth = run.truth;
   writeTruth(o.out + "/truth.json", truth, run.meta);
   writeJsonFile(o.out + "/timing.json", toJson(run.timings));
-  const EvalResult metrics = evaluate(truth, run.frames, EvalOptions{});
+  const EvalResult metrics = evaluateScored(truth, run.scored, EvalOptions{});
   writeJsonFile(o.out + "/metrics.json", toJson(metrics));
   const FrameSnapshot& picture = run.picture;
   const double start = run.meta.value("start_stamp", 0.0);

@@ -35,7 +35,7 @@ int runSweep(const SweepOptions& o) {
       std::vector<EvalResult> runs;
       for (const std::uint64_t seed : o.seeds) {
         const ScenarioRun run = runScenario(config, scenario, seed, mode, o.duration);
-        runs.push_back(evaluate(run.truth, run.frames));
+        runs.push_back(evaluateScored(run.truth, run.scored));
         timings.merge(run.timings);
         std::cerr << "lvdot sweep: " << toString(mode) << " " << scenario << " seed " << seed
                   << " done\n";

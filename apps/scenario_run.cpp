@@ -16,13 +16,13 @@ ScenarioRun runScenario(const Config& config, const std::string& scenario, std::
   Pipeline pipeline(config, mode);
   ScenarioRun run;
   const double picture_stamp = options.start_stamp + 0.5 * duration;
-  const auto take = [&](std::vector<ObstacleFrame> out) {
+  const auto take = [&](const std::vector<ObstacleFrame>& out) {
     if (sinks) sinks->frames(out, pipeline.last());
-    for (ObstacleFrame& f : out) {
+    for (const ObstacleFrame& f : out) {
       if (on_frame) on_frame(f);
       if (run.picture.stamp < picture_stamp && pipeline.last().stamp == f.stamp)
         run.picture = pipeline.last();
-      run.frames.push_back(std::move(f));
+      run.scored.push_back(scoredFrame(f, EvalOptions{}.all_obstacles));
     }
   };
   while (auto msg = simulator.next()) {
@@ -31,7 +31,7 @@ ScenarioRun runScenario(const Config& config, const std::string& scenario, std::
   }
   take(pipeline.flush());
   if (sinks) sinks->finish();
-  run.truth = simulator.truth();
+  run.truth = simulator.takeTruth();
   run.meta = simulator.meta();
   run.timings = pipeline.timings();
   run.counters = pipeline.counters();

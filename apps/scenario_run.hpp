@@ -6,6 +6,7 @@
 #include <vector>
 
 #include "lvdot/config.hpp"
+#include "lvdot/eval/metrics.hpp"
 #include "lvdot/pipeline/pipeline.hpp"
 #include "lvdot/sim/simulator.hpp"
 #include "run_sinks.hpp"
@@ -13,7 +14,9 @@
 namespace lvdot::cli {
 
 struct ScenarioRun {
-  std::vector<ObstacleFrame> frames;
+  // The output frames as the metrics read them (scoredFrame with the default options):
+  // whole frames would grow a long run's memory by kilobytes a frame.
+  std::vector<ScoredFrame> scored;
   std::vector<TruthFrame> truth;
   nlohmann::json meta;
   StageTimings timings;

@@ -1,6 +1,7 @@
 #include <gtest/gtest.h>
 
 #include <limits>
+#include <nlohmann/json.hpp>
 
 #include "lvdot/eval/metrics.hpp"
 #include "lvdot/io/tracks_jsonl.hpp"
@@ -58,6 +59,29 @@ TEST(PipelineScenario, SameSeedGivesIdenticalTracks) {
   ASSERT_FALSE(a.frames.empty());
   for (std::size_t i = 0; i < a.frames.size(); ++i)
     EXPECT_EQ(toJsonLine(a.frames[i]), toJsonLine(b.frames[i])) << "frame " << i;
+}
+
+// A long run keeps only what the metrics read of each frame (ScoredFrame): its scores are
+// those of the whole frames, bit for bit, with and without the static obstacles.
+TEST(PipelineScenario, ScoredFramesScoreAsTheWholeFrames) {
+  const SimRun run = runMode(Config{}, Mode::kFused, "office", 1, 6.0);
+  for (const bool all : {false, true}) {
+    EvalOptions options;
+    options.all_obstacles = all;
+    std::vector<ScoredFrame> scored;
+    std::size_t kept = 0, total = 0;
+    for (const ObstacleFrame& f : run.frames) {
+      scored.push_back(scoredFrame(f, all));
+      kept += scored.back().obstacles.size();
+      total += f.obstacles.size();
+    }
+    EXPECT_EQ(toJson(evaluateScored(run.truth, scored, options)).dump(),
+              toJson(evaluate(run.truth, run.frames, options)).dump());
+    EXPECT_GT(kept, 0u);
+    if (!all) {
+      EXPECT_LT(kept, total);  // the static obstacles are not kept
+    }
+  }
 }
 
 TEST(Pipeline, ScanWithoutPoseIsSkippedAndCounted) {

@@ -32,10 +32,21 @@ int nearestFrame(const std::vector<ObstacleFrame>& frames, double stamp, double 
   return best;
 }
 
-StampIndex::StampIndex(const std::vector<ObstacleFrame>& frames) {
-  sorted_.reserve(frames.size());
-  for (int i = 0; i < static_cast<int>(frames.size()); ++i)
-    if (std::isfinite(frames[i].stamp)) sorted_.emplace_back(frames[i].stamp, i);
+namespace {
+std::vector<double> stampsOf(const std::vector<ObstacleFrame>& frames) {
+  std::vector<double> stamps;
+  stamps.reserve(frames.size());
+  for (const ObstacleFrame& f : frames) stamps.push_back(f.stamp);
+  return stamps;
+}
+}  // namespace
+
+StampIndex::StampIndex(const std::vector<ObstacleFrame>& frames) : StampIndex(stampsOf(frames)) {}
+
+StampIndex::StampIndex(const std::vector<double>& stamps) {
+  sorted_.reserve(stamps.size());
+  for (int i = 0; i < static_cast<int>(stamps.size()); ++i)
+    if (std::isfinite(stamps[i])) sorted_.emplace_back(stamps[i], i);
   std::sort(sorted_.begin(), sorted_.end());
 }
 

@@ -48,12 +48,18 @@ long countObservable(const TruthFrame& frame) {
   return n;
 }
 
-// The obstacles of `frame` that are scored as predictions: the dynamic ones, or all.
-std::vector<Obstacle> scoredObstacles(const ObstacleFrame* frame, bool all) {
+// The predictions of a scored frame as the matching takes them (id and box; the rest is
+// not read).
+std::vector<Obstacle> predictionsOf(const ScoredFrame* frame) {
   std::vector<Obstacle> out;
   if (frame == nullptr) return out;
-  for (const Obstacle& o : frame->obstacles)
-    if (all || o.dynamic) out.push_back(o);
+  out.reserve(frame->obstacles.size());
+  for (const ScoredObstacle& o : frame->obstacles) {
+    Obstacle p;
+    p.id = o.id;
+    p.box = o.box;
+    out.push_back(std::move(p));
+  }
   return out;
 }
 
@@ -102,8 +108,24 @@ std::vector<double> EvalOptions::defaultCurve() {
   return taus;
 }
 
+ScoredFrame scoredFrame(const ObstacleFrame& frame, bool all_obstacles) {
+  ScoredFrame out;
+  out.stamp = frame.stamp;
+  for (const Obstacle& o : frame.obstacles)
+    if (all_obstacles || o.dynamic) out.obstacles.push_back({o.id, o.box});
+  return out;
+}
+
 EvalResult evaluate(const std::vector<TruthFrame>& truth, const std::vector<ObstacleFrame>& output,
                     const EvalOptions& options) {
+  std::vector<ScoredFrame> scored;
+  scored.reserve(output.size());
+  for (const ObstacleFrame& f : output) scored.push_back(scoredFrame(f, options.all_obstacles));
+  return evaluateScored(truth, scored, options);
+}
+
+EvalResult evaluateScored(const std::vector<TruthFrame>& truth,
+                          const std::vector<ScoredFrame>& output, const EvalOptions& options) {
   EvalResult result;
   result.mot_iou = options.mot_iou;
   std::vector<Tally> main(options.thresholds.size()), curve(options.curve.size());
@@ -112,7 +134,10 @@ EvalResult evaluate(const std::vector<TruthFrame>& truth, const std::vector<Obst
   TrackQualityCounter quality;
   std::vector<HotaFrame> hota_frames;
   hota_frames.reserve(truth.size());
-  const StampIndex index(output);
+  std::vector<double> stamps;
+  stamps.reserve(output.size());
+  for (const ScoredFrame& f : output) stamps.push_back(f.stamp);
+  const StampIndex index(stamps);
   for (const TruthFrame& frame : truth) {
     ++result.frames;
     result.gt_objects += countObservable(frame);
@@ -120,8 +145,7 @@ EvalResult evaluate(const std::vector<TruthFrame>& truth, const std::vector<Obst
     if (k < 0) ++result.frames_without_output;
     // Without an output frame the prediction list is empty: every observable object is a
     // miss and nothing else counts.
-    const std::vector<Obstacle> predictions =
-        scoredObstacles(k < 0 ? nullptr : &output[k], options.all_obstacles);
+    const std::vector<Obstacle> predictions = predictionsOf(k < 0 ? nullptr : &output[k]);
     for (std::size_t i = 0; i < main.size(); ++i)
       main[i].add(matchFrame(predictions, frame.objects, options.thresholds[i]));
     for (std::size_t i = 0; i < curve.size(); ++i)

@@ -18,6 +18,7 @@ int nearestFrame(const std::vector<ObstacleFrame>& frames, double stamp, double 
 class StampIndex {
  public:
   explicit StampIndex(const std::vector<ObstacleFrame>& frames);
+  explicit StampIndex(const std::vector<double>& stamps);  // stamps[i] is frame i's
   int nearest(double stamp, double max_gap) const;
 
  private:

@@ -50,11 +50,32 @@ struct EvalResult {
   long frames_without_output = 0;
 };
 
+// What the metrics read of one output frame: its stamp and the obstacles that are scored
+// (the dynamic ones, or all of them with EvalOptions::all_obstacles), id and box only. A
+// long run keeps these rather than whole frames (paths, covariances, static obstacles) to
+// be scored at its end: a few hundred bytes a frame instead of kilobytes.
+struct ScoredObstacle {
+  int id = 0;
+  Box3 box;
+};
+
+struct ScoredFrame {
+  double stamp = 0.0;
+  std::vector<ScoredObstacle> obstacles;
+};
+
+ScoredFrame scoredFrame(const ObstacleFrame& frame, bool all_obstacles = false);
+
 // An identity switch is counted when a truth object (by id) is a true positive of a
 // different prediction id than at its previous true-positive match. Matches on a
 // non-observable object neither count nor change the remembered id.
 EvalResult evaluate(const std::vector<TruthFrame>& truth, const std::vector<ObstacleFrame>& output,
                     const EvalOptions& options = {});
+
+// The same on output frames already reduced by scoredFrame (with options.all_obstacles;
+// it is not applied again): the same result, bit for bit.
+EvalResult evaluateScored(const std::vector<TruthFrame>& truth,
+                          const std::vector<ScoredFrame>& output, const EvalOptions& options = {});
 
 // Several runs scored as one (counts summed, rates recomputed): for results over seeds or
 // scenarios. The runs must share their thresholds. Their truth tracks and prediction ids

@@ -12,6 +12,7 @@
 #include <nlohmann/json_fwd.hpp>
 #include <optional>
 #include <string>
+#include <utility>
 #include <vector>
 
 #include "lvdot/core/messages.hpp"
@@ -69,6 +70,9 @@ class Simulator {
   // nearest to its scan has been rendered (at most one depth period later); all are
   // present after next() has returned none.
   const std::vector<TruthFrame>& truth() const { return truth_; }
+  // The truth frames moved out, for a caller done with the simulator: a long run's truth
+  // is not copied. truth() is empty afterwards.
+  std::vector<TruthFrame> takeTruth() { return std::exchange(truth_, {}); }
   // Scenario, seed, options, rig and static geometry, for truth.json's "meta".
   nlohmann::json meta() const;
 
