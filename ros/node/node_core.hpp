@@ -58,6 +58,8 @@ class NodeCore {
   // Conditions the synchronizer met since the last call, one log line each.
   std::vector<std::string> takeSyncNotes();
   long det2dFrames() const { return static_cast<long>(det2d_.size()); }
+  // Messages held until the pipeline starts (none once it has).
+  std::size_t held() const { return held_.size(); }
   // Notes on how the rig was resolved and on the det2d file, for the log.
   const std::vector<std::string>& notes() const { return notes_; }
   const SensorRig& rig() const { return rig_; }

@@ -96,6 +96,12 @@ std::vector<std::string> Synchronizer::takeNotes() {
   return notes;
 }
 
+std::size_t Synchronizer::queued() const {
+  std::size_t n = far_.size();
+  for (const Stream& s : streams_) n += s.queue.size();
+  return n;
+}
+
 std::vector<SyncFrame> Synchronizer::push(const SensorMessage& message) {
   std::vector<SyncFrame> out;
   const double stamp = stampOf(message);

@@ -58,6 +58,8 @@ class Pipeline {
   // The message counts, with what the Synchronizer skipped.
   PipelineCounters counters() const;
   const SyncCounters& sync() const { return sync_.counters(); }
+  // What waits in the Synchronizer (Synchronizer::queued and poses); nothing waits after it.
+  const Synchronizer& synchronizer() const { return sync_; }
   // Conditions worth one log line each (a stream gone quiet, stamps far off: see
   // Synchronizer::takeNotes; the first tick with no floor in view).
   std::vector<std::string> takeNotes();

@@ -53,6 +53,10 @@ class Synchronizer {
   // Conditions met since the last call (a stream gone quiet or back, stamps far from the
   // clock, a new clock), each worth one log line.
   std::vector<std::string> takeNotes();
+  // Messages held now (camera and LiDAR queues, far stamps) and body poses buffered: what a
+  // soak watches for growth.
+  std::size_t queued() const;
+  std::size_t poses() const { return poses_.size(); }
 
  private:
   enum class Kind { kOdometry, kLidar, kDepth, kColor, kBoxes };
