@@ -72,7 +72,8 @@ TEST(NodeSoak, CameraGapGivesLidarOnlyFramesThenFusedAgainAtTheSameLatency) {
   LatencyMonitor latency;
   TimingSummary before, during, after;
   StageTimings gap_latency;  // the gap's frames alone
-  std::set<double> scans;    // stamps of the LiDAR scans delivered
+  std::set<double> scans;    // stamps of the LiDAR scans delivered, the last seconds'
+  long scans_delivered = 0;
   long scans_in_gap = 0, lidar_frames_in_gap = 0, fused_in_gap = 0, camera_dropped = 0;
   double clock = -1e300, fused_again = -1.0;
   Peak first, gap, last;  // first: before the gap; last: the stream's last third
@@ -101,7 +102,12 @@ TEST(NodeSoak, CameraGapGivesLidarOnlyFramesThenFusedAgainAtTheSameLatency) {
       continue;
     }
     if (std::holds_alternative<LidarScan>(*message)) {
+      ++scans_delivered;
       scans.insert(stamp);
+      // Only the node's memory is to grow, if anything: the harness forgets what it no
+      // longer needs (frames come out well within 5 s; the simulator's truth is not used).
+      scans.erase(scans.begin(), scans.lower_bound(stamp - 5.0));
+      simulator.takeTruth();
       if (stamp >= gap_from && stamp < gap_to) ++scans_in_gap;
     }
     clock = std::max(clock, stamp);
@@ -143,7 +149,7 @@ TEST(NodeSoak, CameraGapGivesLidarOnlyFramesThenFusedAgainAtTheSameLatency) {
   EXPECT_EQ(lidar_frames_in_gap, scans_in_gap);
   EXPECT_EQ(fused_in_gap, 0);
   EXPECT_EQ(counters.scans_no_pose, 0);
-  EXPECT_EQ(counters.scans_processed, static_cast<long>(scans.size()));
+  EXPECT_EQ(counters.scans_processed, scans_delivered);
   // Fused again within a second of the camera's return.
   EXPECT_GE(fused_again, 0.0) << "no fused frame after the gap";
   EXPECT_LE(fused_again, 1.0);

@@ -70,8 +70,8 @@ class Simulator {
   // nearest to its scan has been rendered (at most one depth period later); all are
   // present after next() has returned none.
   const std::vector<TruthFrame>& truth() const { return truth_; }
-  // The truth frames moved out, for a caller done with the simulator: a long run's truth
-  // is not copied. truth() is empty afterwards.
+  // The truth frames so far, moved out (a long run's truth is not copied, or not kept by a
+  // caller that does not score); truth() then holds only the frames that come later.
   std::vector<TruthFrame> takeTruth() { return std::exchange(truth_, {}); }
   // Scenario, seed, options, rig and static geometry, for truth.json's "meta".
   nlohmann::json meta() const;
