@@ -71,8 +71,8 @@ Command addRunCommand(CLI::App& app) {
       ->capture_default_str()
       ->check(CLI::Range(120, 1080));
   app.add_option("--record", o->record,
-                 "also write the results as a ROS1 bag (.bag): cloud, obstacles, markers, "
-                 "image with boxes, tf");
+                 "also write the results as a ROS1 bag (.bag) or a ROS 2 MCAP (.mcap, for "
+                 "Foxglove): cloud, obstacles, markers, image with boxes, tf");
   app.add_flag("--static", o->fixed,
                "the sensors do not move: the body pose is pipeline.static_pose (identity) at "
                "every stamp, no odometry needed");

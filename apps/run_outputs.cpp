@@ -28,8 +28,10 @@ RunSinks makeRunSinks(const std::string& video, int video_height, const std::str
     sinks.add(makeVideoSink(o, reader.rig()));
   }
   if (!record.empty()) {
-    if (std::filesystem::path(record).extension() != ".bag")
-      throw std::invalid_argument("--record " + record + ": give a .bag file (ROS1)");
+    const std::string ext = std::filesystem::path(record).extension().string();
+    if (ext != ".bag" && ext != ".mcap")
+      throw std::invalid_argument("--record " + record +
+                                  ": give a .bag (ROS1) or .mcap (ROS 2, for Foxglove) file");
     RecorderConfig r;
     r.shots = shots;
     r.max_depth = config.depth.max_depth;

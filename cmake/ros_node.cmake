@@ -62,6 +62,8 @@ file(GLOB LVDOT_RESULTS_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/ro
 add_library(lvdot_ros_results STATIC ${LVDOT_RESULTS_SOURCES})
 add_dependencies(lvdot_ros_results lvdot_msgs_generate)
 target_include_directories(lvdot_ros_results PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/ros/results)
+# The CDR field lists and schema texts of the ROS 2 record (cdr_fields.hpp, cdr_msgs.hpp).
+target_include_directories(lvdot_ros_results PRIVATE ${CMAKE_CURRENT_SOURCE_DIR}/ros/src)
 target_link_libraries(lvdot_ros_results PUBLIC lvdot_ros lvdot_msgs PRIVATE lvdot_options)
 target_link_libraries(lvdot_cli PRIVATE lvdot_ros_results)
 
@@ -87,6 +89,8 @@ if(LVDOT_BUILD_TESTS)
                                                  nlohmann_json::nlohmann_json)
   # test_record_bag.cpp runs `lvdot run --record` and reads the bag back with rosbag.
   target_include_directories(lvdot_node_tests SYSTEM PRIVATE ${LVDOT_ROS_BAG_INCLUDES})
+  # test_record_mcap.cpp reads the MCAP back with lvdot's reader and the results' CDR.
+  target_include_directories(lvdot_node_tests PRIVATE ${CMAKE_CURRENT_SOURCE_DIR}/ros/src)
   target_compile_definitions(lvdot_node_tests PRIVATE LVDOT_CLI_PATH="$<TARGET_FILE:lvdot_cli>")
   add_dependencies(lvdot_node_tests lvdot_cli)
   gtest_discover_tests(lvdot_node_tests DISCOVERY_TIMEOUT 60)

@@ -4,6 +4,7 @@
 #include "lvdot_ros/image.hpp"
 #include "markers.hpp"
 #include "obstacle_msg.hpp"
+#include "result_cdr.hpp"
 
 namespace lvdot::ros1 {
 
@@ -44,7 +45,7 @@ class ResultBag : public RecordBackend {
   void input(const SensorMessage& message) override {
     writer_.write(message);
     if (const auto* odom = std::get_if<OdometryMsg>(&message)) try {
-        writer_.write(kTfTopic, odom->stamp, serializeMessage(bodyTransform(*odom, frames_)));
+        writer_.write(kTfTopic, odom->stamp, serialized(bodyTransform(*odom, frames_)));
       } catch (const ConversionError& e) {
         throw BagError("bag '" + path_ + "': " + e.what());
       }
@@ -52,8 +53,8 @@ class ResultBag : public RecordBackend {
 
   void obstacles(const ObstacleFrame& frame) override {
     try {
-      writer_.write(kObstaclesTopic, frame.stamp, serializeMessage(toObstacleArray(frame)));
-      writer_.write(kMarkersTopic, frame.stamp, serializeMessage(markers_.update(frame)));
+      writer_.write(kObstaclesTopic, frame.stamp, serialized(toObstacleArray(frame)));
+      writer_.write(kMarkersTopic, frame.stamp, serialized(markers_.update(frame)));
     } catch (const ConversionError& e) {
       throw BagError("bag '" + path_ + "': " + e.what());
     }
@@ -65,8 +66,7 @@ class ResultBag : public RecordBackend {
                                   ? (depth ? camera_frames_[i].depth : camera_frames_[i].color)
                                   : frames_.body;
     try {
-      serializeMessage(toColorMessage(picture, frame), image_);
-      writer_.write(kImageTopic, picture.stamp, image_);
+      writer_.write(kImageTopic, picture.stamp, serialized(toColorMessage(picture, frame)));
     } catch (const ConversionError& e) {
       throw BagError("bag '" + path_ + "': " + e.what());
     }
@@ -93,12 +93,23 @@ class ResultBag : public RecordBackend {
     return topics;
   }
 
+  // `message` as the file takes it (ROS1 or CDR), in one buffer kept from message to
+  // message: ROS1's serialization reuses its bytes, and a picture is no fresh memory.
+  template <typename M>
+  const SerializedMessage& serialized(const M& message) {
+    if (writer_.ros2())
+      cdr::serializeCdr(message, message_);
+    else
+      serializeMessage(message, message_);
+    return message_;
+  }
+
   std::string path_;
   BagWriter writer_;
   FrameIds frames_;
   std::vector<CameraFrames> camera_frames_;
   ObstacleMarkers markers_;
-  SerializedMessage image_;  // kept: its bytes are reused from picture to picture
+  SerializedMessage message_;
 };
 
 }  // namespace

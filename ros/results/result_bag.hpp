@@ -1,6 +1,8 @@
 #pragma once
-// `lvdot run --record results.bag`: the results as a ROS1 bag (docs/formats.md §7), for
-// RViz and `rosbag play`. The backend of lvdot/io/result_recorder.hpp.
+// `lvdot run --record results.bag|.mcap`: the results as a ROS1 bag, for RViz and `rosbag
+// play`, or as ROS 2 messages (CDR, ros2msg schemas) in an MCAP, for Foxglove Studio
+// (docs/formats.md §7); the file's extension decides, as for BagWriter. The backend of
+// lvdot/io/result_recorder.hpp.
 #include <memory>
 #include <string>
 
@@ -17,8 +19,8 @@ inline constexpr const char* kImageTopic = "/lvdot/image";          // Image, bo
 inline constexpr const char* kTfTopic = "/tf";  // world → body at each odometry stamp
 
 // Writes through BagWriter: odometry and the LiDAR cloud on the input's topics
-// (`topics`), tf_static from `rig` with `frames`, and the results' topics. Throws BagError
-// naming the file when it cannot be created.
+// (`topics`), tf_static from `rig` with `frames`, and the results' topics, the same
+// messages in either format. Throws BagError naming the file when it cannot be created.
 std::unique_ptr<RecordBackend> makeResultBag(const std::string& path, const SensorRig& rig,
                                              const TopicsConfig& topics, const FrameIds& frames);
 

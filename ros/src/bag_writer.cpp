@@ -159,6 +159,7 @@ BagWriter::BagWriter(const std::string& path, const SensorRig& rig, TopicsConfig
   } catch (const std::exception& e) {
     throw BagError("bag '" + path + "': cannot create it: " + e.what());
   }
+  ros2_ = !bag_->ros1();
 }
 
 BagWriter::~BagWriter() {
@@ -211,10 +212,14 @@ void BagWriter::write(const std::string& topic, double stamp, const SerializedMe
   try {
     start(stamp);
     if (!bag_) throw BagError("bag '" + path_ + "': written after close()");
-    if (!bag_->ros1())
-      throw BagError("bag '" + path_ + "': " + topic +
-                     ": a ROS1-serialized message goes only to a ROS1 bag");
-    bag_->bag.write(topic, toRosTime(stamp, topic + " stamp"), message);
+    if (message.cdr != ros2_)
+      throw BagError("bag '" + path_ + "': " + topic + ": a " +
+                     (message.cdr ? "CDR message goes only to an MCAP or .db3"
+                                  : "ROS1-serialized message goes only to a ROS1 bag"));
+    if (ros2_)
+      bag_->writeCdr(topic, message.datatype, toRosTime(stamp, topic + " stamp"), message.bytes);
+    else
+      bag_->bag.write(topic, toRosTime(stamp, topic + " stamp"), message);
   } catch (const ConversionError& e) {
     throw BagError("bag '" + path_ + "': " + e.what());
   } catch (const BagError&) {

@@ -1,72 +1,20 @@
 #include "cdr_msgs.hpp"
 
 #include <cstring>
-#include <map>
-#include <type_traits>
 
-#include "cdr.hpp"
+#include "cdr_fields.hpp"
 
 namespace lvdot::ros1::cdr {
 
 namespace {
 
-// One field list per type, for Reader and Writer alike.
-template <typename A>
-constexpr bool kReading = std::is_same_v<A, Reader>;
-
-template <typename A, typename T, std::size_t N>
-void io(A& a, boost::array<T, N>& v) {
-  a.array(v.data(), N);
-}
-
-template <typename A>
-void io(A& a, ros::Time& t) {
-  std::int32_t sec = static_cast<std::int32_t>(t.sec);
-  std::uint32_t nsec = t.nsec;
-  a(sec);
-  a(nsec);
-  if constexpr (kReading<A>) {
-    t.sec = static_cast<std::uint32_t>(sec);
-    t.nsec = nsec;
-  }
-}
-
-template <typename A>
-void io(A& a, msg::Header& m) {
-  io(a, m.stamp);
-  a(m.frame_id);
-}
-
-// A sequence of messages, each of at least `min_bytes`.
-template <typename A, typename T, typename F>
-void sequence(A& a, RosVector<T>& v, std::size_t min_bytes, F each) {
-  if constexpr (kReading<A>)
-    v.resize(a.count(min_bytes));
-  else
-    a.count(static_cast<std::uint32_t>(v.size()));
-  for (T& item : v) each(item);
-}
-
-template <typename A, typename V>
-void vec3(A& a, V& v) {
-  a(v.x);
-  a(v.y);
-  a(v.z);
-}
-
-template <typename A, typename Q>
-void quat(A& a, Q& q) {
-  a(q.x);
-  a(q.y);
-  a(q.z);
-  a(q.w);
-}
-
-template <typename A, typename P>
-void pose(A& a, P& p) {
-  vec3(a, p.position);
-  quat(a, p.orientation);
-}
+// Declarations, not a using-directive: this file's io() overloads join the shared ones.
+using fields::io;
+using fields::kReading;
+using fields::pose;
+using fields::quat;
+using fields::sequence;
+using fields::vec3;
 
 template <typename A>
 void io(A& a, msg::PointCloud2& m) {
@@ -307,81 +255,5 @@ const char kLivoxDefinition[] =
     "================================================================================\n"
     "MSG: livox_ros_driver2/CustomPoint\nuint32 offset_time\nfloat32 x\nfloat32 y\n"
     "float32 z\nuint8 reflectivity\nuint8 tag\nuint8 line\n";
-
-std::string ros1Type(const std::string& type) {
-  const auto slash = type.find("/msg/");
-  if (slash == std::string::npos) return type;
-  return type.substr(0, slash) + type.substr(slash + 4);
-}
-
-std::string ros2Type(const std::string& type) {
-  const auto slash = type.find('/');
-  if (slash == std::string::npos || type.find("/msg/") != std::string::npos) return type;
-  return type.substr(0, slash) + "/msg" + type.substr(slash);
-}
-
-namespace {
-
-const std::string kRule =
-    "=================================================================="
-    "==============\n";
-
-std::string dep(const std::string& type, const std::string& fields) {
-  return kRule + "MSG: " + type + "\n" + fields;
-}
-
-const std::string kTime = dep("builtin_interfaces/Time", "int32 sec\nuint32 nanosec\n");
-const std::string kHeader =
-    dep("std_msgs/Header", "builtin_interfaces/Time stamp\nstring frame_id\n") + kTime;
-const std::string kPoint = dep("geometry_msgs/Point", "float64 x\nfloat64 y\nfloat64 z\n");
-const std::string kQuat =
-    dep("geometry_msgs/Quaternion", "float64 x 0\nfloat64 y 0\nfloat64 z 0\nfloat64 w 1\n");
-const std::string kVector = dep("geometry_msgs/Vector3", "float64 x\nfloat64 y\nfloat64 z\n");
-const std::string kPose =
-    dep("geometry_msgs/Pose", "Point position\nQuaternion orientation\n") + kPoint + kQuat;
-
-}  // namespace
-
-const std::string& ros2Definition(const std::string& type) {
-  static const std::map<std::string, std::string> definitions = {
-      {"sensor_msgs/PointCloud2",
-       "std_msgs/Header header\nuint32 height\nuint32 width\nPointField[] fields\n"
-       "bool is_bigendian\nuint32 point_step\nuint32 row_step\nuint8[] data\nbool is_dense\n" +
-           kHeader +
-           dep("sensor_msgs/PointField",
-               "uint8 INT8 = 1\nuint8 UINT8 = 2\nuint8 INT16 = 3\nuint8 UINT16 = 4\n"
-               "uint8 INT32 = 5\nuint8 UINT32 = 6\nuint8 FLOAT32 = 7\nuint8 FLOAT64 = 8\n"
-               "string name\nuint32 offset\nuint8 datatype\nuint32 count\n")},
-      {"sensor_msgs/Image",
-       "std_msgs/Header header\nuint32 height\nuint32 width\nstring encoding\n"
-       "uint8 is_bigendian\nuint32 step\nuint8[] data\n" +
-           kHeader},
-      {"sensor_msgs/CompressedImage",
-       "std_msgs/Header header\nstring format\nuint8[] data\n" + kHeader},
-      {"sensor_msgs/CameraInfo",
-       "std_msgs/Header header\nuint32 height\nuint32 width\nstring distortion_model\n"
-       "float64[] d\nfloat64[9] k\nfloat64[9] r\nfloat64[12] p\nuint32 binning_x\n"
-       "uint32 binning_y\nRegionOfInterest roi\n" +
-           kHeader +
-           dep("sensor_msgs/RegionOfInterest",
-               "uint32 x_offset\nuint32 y_offset\nuint32 height\nuint32 width\n"
-               "bool do_rectify\n")},
-      {"nav_msgs/Odometry",
-       "std_msgs/Header header\nstring child_frame_id\ngeometry_msgs/PoseWithCovariance pose\n"
-       "geometry_msgs/TwistWithCovariance twist\n" +
-           kHeader +
-           dep("geometry_msgs/PoseWithCovariance", "Pose pose\nfloat64[36] covariance\n") + kPose +
-           dep("geometry_msgs/TwistWithCovariance", "Twist twist\nfloat64[36] covariance\n") +
-           dep("geometry_msgs/Twist", "Vector3 linear\nVector3 angular\n") + kVector},
-      {"geometry_msgs/PoseStamped", "std_msgs/Header header\nPose pose\n" + kHeader + kPose},
-      {"tf2_msgs/TFMessage",
-       "geometry_msgs/TransformStamped[] transforms\n" +
-           dep("geometry_msgs/TransformStamped",
-               "std_msgs/Header header\nstring child_frame_id\nTransform transform\n") +
-           kHeader + dep("geometry_msgs/Transform", "Vector3 translation\nQuaternion rotation\n") +
-           kVector + kQuat},
-  };
-  return definitions.at(type);
-}
 
 }  // namespace lvdot::ros1::cdr

@@ -30,10 +30,13 @@ struct ImageTransport {
   ColorTransport color = ColorTransport::kRaw;
 };
 
-// A message of any type, serialized, with its type's name, MD5 sum and definition.
+// A message of any type, serialized, with its type's name, MD5 sum and definition. `cdr`:
+// the bytes are ROS 2's CDR, for an MCAP or .db3 (datatype still the ROS1 name; the schema
+// text comes from the writer's own list, md5sum and definition are unused).
 struct SerializedMessage {
   std::string datatype, md5sum, definition;
   std::vector<std::uint8_t> bytes;
+  bool cdr = false;
 };
 
 // Into `out`, whose bytes keep their capacity: a writer of large messages (images) reuses
@@ -78,8 +81,11 @@ class BagWriter {
   // that cannot be written (a stamp ≤ 0, a wrong image type …).
   bool write(const SensorMessage& message);
   // Any other message (lvdot's results: lvdot_msgs, visualization_msgs, images) at bag
-  // time `stamp` on `topic`. Throws BagError.
+  // time `stamp` on `topic`, serialized as the file wants it (see ros2()). Throws BagError,
+  // also for a message in the other serialization.
   void write(const std::string& topic, double stamp, const SerializedMessage& message);
+  // The file takes ROS 2 messages in CDR (an MCAP or .db3), not ROS1's serialization.
+  bool ros2() const { return ros2_; }
   // A color camera_info alone: the simulator has color frames but no color images.
   void writeColorInfo(double stamp, int camera = 0);
   // Writes the index and closes the file; later writes throw.
@@ -107,6 +113,7 @@ class BagWriter {
   std::vector<CameraTopics> camera_topics_;  // as written: image topics with their suffix
   ImageTransport transport_;
   bool started_ = false;
+  bool ros2_ = false;
   long messages_ = 0;
 };
 
