@@ -4,53 +4,22 @@
 #include <gtest/gtest.h>
 #include <rosbag/bag.h>
 #include <rosbag/view.h>
-#include <sys/wait.h>
-#include <unistd.h>
 
-#include <array>
-#include <cstdio>
-#include <filesystem>
-#include <fstream>
 #include <map>
-#include <memory>
-#include <nlohmann/json.hpp>
 
 #include "lvdot/io/tracks_jsonl.hpp"
 #include "markers.hpp"
 #include "obstacle_msg.hpp"
+#include "record_fixtures.hpp"
 #include "result_bag.hpp"
 
 namespace lvdot::ros1 {
 namespace {
 
-struct Result {
-  int code;
-  std::string output;
-};
-
-Result shell(const std::string& cmd) {
-  std::unique_ptr<FILE, int (*)(FILE*)> pipe(popen((cmd + " 2>&1").c_str(), "r"), pclose);
-  std::string out;
-  std::array<char, 4096> buf{};
-  while (pipe && fgets(buf.data(), buf.size(), pipe.get())) out += buf.data();
-  const int status = pclose(pipe.release());
-  return {WEXITSTATUS(status), out};
-}
-
-Result lvdot(const std::string& args) {
-  return shell(std::string(LVDOT_CLI_PATH) + " " + args);
-}
-
-struct Recorded {
-  std::string dir =
-      (std::filesystem::temp_directory_path() / ("lvdot_record_" + std::to_string(getpid())))
-          .string();
-  Recorded() {
-    std::filesystem::remove_all(dir);
-    std::filesystem::create_directories(dir);
-  }
-  ~Recorded() { std::filesystem::remove_all(dir); }
-};
+using testing::lvdot;
+using testing::Recorded;
+using testing::Result;
+using testing::shell;
 
 template <typename M>
 std::vector<M> readTopic(rosbag::Bag& bag, const std::string& topic,

@@ -1,7 +1,8 @@
 // lvdot's MCAP and CDR against the official implementations from npm (tests/npm): an MCAP
 // that @mcap/core writes, its CDR from @foxglove/rosmsg2-serialization, decodes here to
 // the values it was given; an MCAP lvdot writes is read by @mcap/core (indexed and as a
-// stream with CRCs checked) and decoded by rosmsg2-serialization without error. Needs
+// stream with CRCs checked) and decoded by rosmsg2-serialization without error, and so is
+// the MCAP `lvdot run --record` writes, its results decoding to the tracks'. Needs
 // Node.js and `npm ci` in tests/npm (scripts/install-deps): without them the tests fail.
 #include <gtest/gtest.h>
 
@@ -11,6 +12,7 @@
 
 #include "../../tests/cli_fixtures.hpp"
 #include "bag_variants.hpp"
+#include "lvdot/io/tracks_jsonl.hpp"
 #include "mcap_source.hpp"
 #include "ros2_fixtures.hpp"
 
@@ -240,6 +242,93 @@ TEST(Ros2Npm, McapWrittenByLvdotIsReadAndDecodedByMcapCore) {
       EXPECT_EQ(decoded(first.front()), read[topic]["first"]) << topic;
     }
   }
+}
+
+// The results as Foxglove Studio reads them: every topic decoded by its schema, the
+// obstacles and marker boxes of the largest frame equal to that frame's tracks.
+TEST(Ros2Npm, McapRecordedByLvdotRunIsReadAndDecodedByMcapCore) {
+  if (!ready()) return;
+  TempDir dir;
+  const std::string d = dir.file("");
+  const lvdot::test::Result sim =
+      lvdot::test::run("sim --scenario office --seed 2 --duration 3 --out " + d);
+  ASSERT_EQ(sim.code, 0) << sim.output;
+  const lvdot::test::Result run =
+      lvdot::test::run("run --bag " + d + "scene.bag --det2d " + d + "det2d.jsonl --out " + d +
+                       "out --record " + d + "r.mcap");
+  ASSERT_EQ(run.code, 0) << run.output;
+  const lvdot::test::Result r = node("read_mcap.mjs " + d + "r.mcap");
+  ASSERT_EQ(r.code, 0) << r.output;
+  const json read = json::parse(r.output);
+  detail::McapSource source(d + "r.mcap");
+  ASSERT_EQ(read.size(), 7u) << r.output.substr(0, 2000);
+  for (const TopicInfo& t : source.summary().topics) {
+    ASSERT_TRUE(read.contains(t.topic)) << t.topic;
+    EXPECT_EQ(read[t.topic]["messages"], t.messages) << t.topic;
+  }
+  EXPECT_EQ(read["/lvdot/markers"]["type"], "visualization_msgs/msg/MarkerArray");
+  EXPECT_EQ(read["/lvdot/obstacles"]["type"], "lvdot_msgs/msg/ObstacleArray");
+  EXPECT_EQ(read["/lvdot/image"]["type"], "sensor_msgs/msg/Image");
+  EXPECT_EQ(read["/tf"]["type"], "tf2_msgs/msg/TFMessage");
+
+  std::map<double, ObstacleFrame> tracks;  // by stamp
+  for (const ObstacleFrame& f : readTracks(d + "out/tracks.jsonl")) tracks[f.stamp] = f;
+  const auto frameAt = [&](const json& header) -> const ObstacleFrame& {
+    const ros::Time stamp(header["stamp"]["sec"].get<std::uint32_t>(),
+                          header["stamp"]["nanosec"].get<std::uint32_t>());
+    static const ObstacleFrame none;
+    const auto it = tracks.find(toSeconds(stamp));
+    EXPECT_NE(it, tracks.end()) << header.dump();
+    return it == tracks.end() ? none : it->second;
+  };
+  const auto vec = [](const json& v) {
+    return Eigen::Vector3d(v["x"].get<double>(), v["y"].get<double>(), v["z"].get<double>());
+  };
+
+  const json& obstacles = read["/lvdot/obstacles"]["largest"];
+  const ObstacleFrame& frame = frameAt(obstacles["header"]);
+  ASSERT_GT(frame.obstacles.size(), 1u);
+  ASSERT_EQ(obstacles["obstacles"].size(), frame.obstacles.size());
+  for (std::size_t i = 0; i < frame.obstacles.size(); ++i) {
+    const json& o = obstacles["obstacles"][i];
+    const Obstacle& want = frame.obstacles[i];
+    EXPECT_EQ(o["id"], want.id);
+    EXPECT_EQ(vec(o["center"]), want.box.center);
+    EXPECT_EQ(vec(o["size"]), want.box.size);
+    EXPECT_EQ(o["dynamic"], want.dynamic);
+    EXPECT_EQ(o["person"], want.person);
+    EXPECT_EQ(o["age"], want.age);
+    EXPECT_EQ(o["prediction"].size(), want.prediction.size());
+  }
+
+  const json& markers = read["/lvdot/markers"]["largest"]["markers"];
+  ASSERT_FALSE(markers.empty());
+  EXPECT_EQ(markers[0]["action"], 3);  // DELETEALL
+  const ObstacleFrame& shown = frameAt(markers[0]["header"]);
+  std::vector<int> box_ids, want_ids;
+  for (const json& m : markers) {
+    if (m["ns"] != "boxes") continue;
+    box_ids.push_back(m["id"]);
+    EXPECT_EQ(m["type"], 1);  // CUBE
+    EXPECT_EQ(m["action"], 0);
+    EXPECT_EQ(m["header"]["frame_id"], "map");
+    EXPECT_GT(m["color"]["a"].get<double>(), 0.0);
+    for (const Obstacle& o : shown.obstacles)
+      if (o.id == m["id"]) {
+        EXPECT_EQ(vec(m["pose"]["position"]), o.box.center);
+      }
+  }
+  for (const Obstacle& o : shown.obstacles) want_ids.push_back(o.id);
+  EXPECT_EQ(box_ids, want_ids);
+
+  // The pictures at half the camera's 640 × 480, three bytes a pixel.
+  const json& image = read["/lvdot/image"]["first"];
+  EXPECT_EQ(image["width"], 320);
+  EXPECT_EQ(image["height"], 240);
+  EXPECT_EQ(image["encoding"], "bgr8");
+  EXPECT_EQ(image["step"], 960);
+  EXPECT_EQ(image["data"]["length"], 320 * 240 * 3);
+  EXPECT_EQ(image["header"]["frame_id"], "camera_depth_optical_frame");
 }
 
 }  // namespace lvdot::ros1::testing

@@ -1,7 +1,8 @@
 // Reads an MCAP with @mcap/core — indexed (summary, chunk and message indexes) and as a
 // stream (every record, CRCs checked) — and decodes every message with
 // @foxglove/rosmsg2-serialization by its channel's schema. Prints per topic the message
-// count and the first message decoded, as JSON; exits 1 at any error.
+// count, the first message decoded and the largest (most bytes; the first of those), as
+// JSON; exits 1 at any error.
 // Usage: node read_mcap.mjs FILE.mcap
 import { McapIndexedReader, McapStreamReader } from "@mcap/core";
 import { parse } from "@foxglove/rosmsg";
@@ -37,8 +38,9 @@ for await (const m of reader.readMessages()) {
     decoders.set(m.channelId, new MessageReader(parse(new TextDecoder().decode(schema.data), { ros2: true })));
   }
   const decoded = decoders.get(m.channelId).readMessage(m.data);
-  const t = (topics[channel.topic] ??= { messages: 0, type: reader.schemasById.get(channel.schemaId).name });
+  const t = (topics[channel.topic] ??= { messages: 0, type: reader.schemasById.get(channel.schemaId).name, bytes: -1 });
   if (t.messages++ === 0) t.first = decoded;
+  if (m.data.byteLength > t.bytes) [t.bytes, t.largest] = [m.data.byteLength, decoded];
 }
 await handle.close();
 
@@ -54,7 +56,8 @@ const statistics = reader.statistics ? Number(reader.statistics.messageCount) : 
 if (statistics !== indexed) throw new Error(`statistics say ${statistics} messages, read ${indexed}`);
 
 const summary = {};
-for (const [topic, t] of Object.entries(topics)) summary[topic] = { messages: t.messages, type: t.type, first: t.first };
+for (const [topic, t] of Object.entries(topics))
+  summary[topic] = { messages: t.messages, type: t.type, first: t.first, largest: t.largest };
 // Typed arrays as lists (pixel and point data as their length only), 64-bit integers as text.
 const plain = (_, v) => {
   if (typeof v === "bigint") return v.toString();
