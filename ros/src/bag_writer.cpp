@@ -131,7 +131,7 @@ void addSuffixes(std::vector<CameraTopics>& topics, const ImageTransport& transp
 
 BagWriter::BagWriter(const std::string& path, const SensorRig& rig, TopicsConfig topics,
                      FrameIds frames, std::vector<CameraTopics> camera_topics,
-                     ImageTransport transport)
+                     ImageTransport transport, FileOptions file)
     : bag_(std::make_unique<Bag>()),
       path_(path),
       rig_(rig),
@@ -150,12 +150,15 @@ BagWriter::BagWriter(const std::string& path, const SensorRig& rig, TopicsConfig
   checkDistinct(path, frames_, camera_topics_, rig_);
   try {
     const std::string ext = std::filesystem::path(path).extension().string();
-    if (ext == ".mcap")
-      bag_->mcap = std::make_unique<mcap::Writer>(path);
-    else if (ext == ".db3")
+    if (ext == ".mcap") {
+      mcap::WriterOptions options;
+      options.zstd_level = file.zstd_level;
+      bag_->mcap = std::make_unique<mcap::Writer>(path, options);
+    } else if (ext == ".db3") {
       bag_->db3 = std::make_unique<db3::Writer>(path);
-    else
+    } else {
       bag_->bag.open(path, rosbag::bagmode::Write);
+    }
   } catch (const std::exception& e) {
     throw BagError("bag '" + path + "': cannot create it: " + e.what());
   }

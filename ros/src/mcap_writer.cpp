@@ -35,11 +35,12 @@ std::vector<std::uint8_t> record(std::uint8_t op, const std::vector<std::uint8_t
   return r.b;
 }
 
-std::vector<std::uint8_t> compress(Compression c, const std::vector<std::uint8_t>& in) {
+std::vector<std::uint8_t> compress(Compression c, int zstd_level,
+                                   const std::vector<std::uint8_t>& in) {
   if (c == Compression::kNone) return in;
   if (c == Compression::kZstd) {
     std::vector<std::uint8_t> out(ZSTD_compressBound(in.size()));
-    const std::size_t n = ZSTD_compress(out.data(), out.size(), in.data(), in.size(), 3);
+    const std::size_t n = ZSTD_compress(out.data(), out.size(), in.data(), in.size(), zstd_level);
     if (ZSTD_isError(n)) throw std::runtime_error(std::string("zstd: ") + ZSTD_getErrorName(n));
     out.resize(n);
     return out;
@@ -150,7 +151,8 @@ void Writer::write(std::uint16_t channel, std::uint64_t log_time, const std::uin
 
 void Writer::flushChunk() {
   if (chunk_.empty()) return;
-  const std::vector<std::uint8_t> packed = compress(options_.compression, chunk_);
+  const std::vector<std::uint8_t> packed =
+      compress(options_.compression, options_.zstd_level, chunk_);
   Out c;
   c.num(chunk_start_);
   c.num(chunk_end_);

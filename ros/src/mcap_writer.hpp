@@ -13,6 +13,7 @@ enum class Compression { kNone, kZstd, kLz4 };
 
 struct WriterOptions {
   Compression compression = Compression::kZstd;
+  int zstd_level = 3;                 // 1 compresses about twice as fast, into some 8 % more bytes
   std::size_t chunk_bytes = 1 << 20;  // uncompressed records per chunk
   bool summary = true;                // false: no summary section (as a recording cut short)
   bool crc = true;                    // CRCs of chunks and summary

@@ -30,6 +30,13 @@ struct ImageTransport {
   ColorTransport color = ColorTransport::kRaw;
 };
 
+// Choices of the file's format that change its bytes, not its messages.
+struct FileOptions {
+  // An MCAP's zstd chunks: 3 as the mcap CLI writes them; 1 (`--record`) about twice as
+  // fast to compress, into some 8 % more bytes.
+  int zstd_level = 3;
+};
+
 // A message of any type, serialized, with its type's name, MD5 sum and definition. `cdr`:
 // the bytes are ROS 2's CDR, for an MCAP or .db3 (datatype still the ROS1 name; the schema
 // text comes from the writer's own list, md5sum and definition are unused).
@@ -72,7 +79,7 @@ class BagWriter {
   BagWriter(const std::string& path, const SensorRig& rig, TopicsConfig topics = {},
             FrameIds frames = {},
             std::vector<CameraTopics> camera_topics = RigConfig{}.cameraTopics(),
-            ImageTransport transport = {});
+            ImageTransport transport = {}, FileOptions file = {});
   ~BagWriter();  // closes the bag (errors then are swallowed: call close() to see them)
 
   // Odometry, a LiDAR scan, a depth frame (16UC1 mm, followed by its camera_info) or a
