@@ -35,21 +35,26 @@ std::vector<std::uint8_t> record(std::uint8_t op, const std::vector<std::uint8_t
   return r.b;
 }
 
-std::vector<std::uint8_t> compress(Compression c, int zstd_level,
-                                   const std::vector<std::uint8_t>& in) {
-  if (c == Compression::kNone) return in;
+// `in` compressed into `out` (its capacity kept from chunk to chunk); zstd through `zstd`,
+// one context for the whole file (a fresh one per chunk cost page faults every time).
+void compress(Compression c, int zstd_level, ZSTD_CCtx* zstd, const std::vector<std::uint8_t>& in,
+              std::vector<std::uint8_t>& out) {
+  if (c == Compression::kNone) {
+    out = in;
+    return;
+  }
   if (c == Compression::kZstd) {
-    std::vector<std::uint8_t> out(ZSTD_compressBound(in.size()));
-    const std::size_t n = ZSTD_compress(out.data(), out.size(), in.data(), in.size(), zstd_level);
+    out.resize(ZSTD_compressBound(in.size()));
+    const std::size_t n =
+        ZSTD_compressCCtx(zstd, out.data(), out.size(), in.data(), in.size(), zstd_level);
     if (ZSTD_isError(n)) throw std::runtime_error(std::string("zstd: ") + ZSTD_getErrorName(n));
     out.resize(n);
-    return out;
+    return;
   }
-  std::vector<std::uint8_t> out(LZ4F_compressFrameBound(in.size(), nullptr));
+  out.resize(LZ4F_compressFrameBound(in.size(), nullptr));
   const std::size_t n = LZ4F_compressFrame(out.data(), out.size(), in.data(), in.size(), nullptr);
   if (LZ4F_isError(n)) throw std::runtime_error(std::string("lz4: ") + LZ4F_getErrorName(n));
   out.resize(n);
-  return out;
 }
 
 const char* name(Compression c) {
@@ -61,6 +66,8 @@ const char* name(Compression c) {
 Writer::Writer(const std::string& path, WriterOptions options) : path_(path), options_(options) {
   file_ = std::fopen(path.c_str(), "wb");
   if (!file_) throw std::runtime_error("mcap '" + path + "': cannot create it");
+  zstd_ = ZSTD_createCCtx();
+  if (!zstd_) throw std::runtime_error("mcap '" + path + "': no memory for zstd");
   put(std::vector<std::uint8_t>(kMagic, kMagic + 8));
   Out header;
   header.str("ros2");
@@ -73,6 +80,7 @@ Writer::~Writer() {
     close();
   } catch (const std::exception&) {  // a destructor must not throw
   }
+  ZSTD_freeCCtx(zstd_);
 }
 
 void Writer::put(const std::vector<std::uint8_t>& bytes) {
@@ -133,15 +141,15 @@ void Writer::write(std::uint16_t channel, std::uint64_t log_time, const std::uin
   chunk_start_ = std::min(chunk_start_, log_time);
   chunk_end_ = std::max(chunk_end_, log_time);
   chunk_index_[channel].emplace_back(log_time, chunk_.size());
-  Out m;
+  Out m;  // the record's fields; its data goes straight into the chunk
   m.num(kMessage);
   m.num(static_cast<std::uint64_t>(2 + 4 + 8 + 8 + size));
   m.num(channel);
   m.num(static_cast<std::uint32_t>(counts_[channel]));
   m.num(log_time);
   m.num(log_time);
-  m.raw(data, size);
   chunk_.insert(chunk_.end(), m.b.begin(), m.b.end());
+  chunk_.insert(chunk_.end(), data, data + size);
   start_ = messages_ == 0 ? log_time : std::min(start_, log_time);
   end_ = messages_ == 0 ? log_time : std::max(end_, log_time);
   ++messages_;
@@ -151,20 +159,23 @@ void Writer::write(std::uint16_t channel, std::uint64_t log_time, const std::uin
 
 void Writer::flushChunk() {
   if (chunk_.empty()) return;
-  const std::vector<std::uint8_t> packed =
-      compress(options_.compression, options_.zstd_level, chunk_);
-  Out c;
+  std::vector<std::uint8_t>& packed = packed_;
+  compress(options_.compression, options_.zstd_level, zstd_, chunk_, packed);
+  Out c;  // the chunk's fields; the compressed records are written from where they are
   c.num(chunk_start_);
   c.num(chunk_end_);
   c.num(static_cast<std::uint64_t>(chunk_.size()));
   c.num(options_.crc ? crc32(chunk_.data(), chunk_.size()) : std::uint32_t{0});
   c.str(name(options_.compression));
   c.num(static_cast<std::uint64_t>(packed.size()));
-  c.raw(packed.data(), packed.size());
   ChunkIndex index{chunk_start_, chunk_end_, offset_, 0, {}, 0, packed.size(), chunk_.size()};
-  const auto r = record(kChunk, c.b);
-  put(r);
-  index.length = r.size();
+  Out r;
+  r.num(kChunk);
+  r.num(static_cast<std::uint64_t>(c.b.size() + packed.size()));
+  put(r.b);
+  put(c.b);
+  put(packed);
+  index.length = offset_ - index.offset;
   const std::uint64_t indexes_start = offset_;
   for (const auto& [channel, entries] : chunk_index_) {
     Out m;

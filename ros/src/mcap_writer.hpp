@@ -7,6 +7,8 @@
 #include <string>
 #include <vector>
 
+struct ZSTD_CCtx_s;
+
 namespace lvdot::ros1::mcap {
 
 enum class Compression { kNone, kZstd, kLz4 };
@@ -23,7 +25,9 @@ class Writer {
  public:
   // Throws std::runtime_error naming the file when it cannot be created.
   explicit Writer(const std::string& path, WriterOptions options = {});
-  ~Writer();  // closes (errors swallowed)
+  ~Writer();                       // closes (errors swallowed)
+  Writer(const Writer&) = delete;  // it owns the file and the zstd context
+  Writer& operator=(const Writer&) = delete;
 
   // A channel on `topic` with a schema `type` (its ros2msg text `definition`) and message
   // encoding `encoding` ("cdr"); the same topic and type give the same channel.
@@ -51,7 +55,9 @@ class Writer {
   std::map<std::string, std::uint16_t> schema_ids_;
   std::map<std::pair<std::string, std::string>, std::uint16_t> channel_ids_;
   std::map<std::uint16_t, std::uint64_t> counts_;
-  std::vector<std::uint8_t> chunk_;  // records of the open chunk
+  std::vector<std::uint8_t> chunk_;   // records of the open chunk
+  std::vector<std::uint8_t> packed_;  // the last chunk compressed (its capacity reused)
+  ZSTD_CCtx_s* zstd_ = nullptr;
   std::uint64_t chunk_start_ = 0, chunk_end_ = 0;
   std::map<std::uint16_t, std::vector<std::pair<std::uint64_t, std::uint64_t>>> chunk_index_;
   std::vector<ChunkIndex> chunks_;
