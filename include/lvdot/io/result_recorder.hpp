@@ -1,7 +1,7 @@
 #pragma once
 // `--record FILE`: a run's results as a file of messages on the input's stamps, for RViz or
-// Foxglove. What goes in and when is decided here; how it is written (a ROS1 bag, later
-// MCAP) by a RecordBackend.
+// Foxglove. What goes in and when is decided here; how it is written (a ROS1 bag, or ROS 2
+// messages in an MCAP) by a RecordBackend.
 #include <memory>
 #include <string>
 
