@@ -102,6 +102,8 @@ TEST(RecordMcap, UncreatableOrFullFileFailsNamingItAndKeepsTheTracks) {
   const Result none = lvdot(run + " --out " + r.dir + "/none --record " + missing);
   EXPECT_EQ(none.code, 1) << none.output;
   EXPECT_NE(none.output.find(missing), std::string::npos) << none.output;
+  // Named once, by the MCAP writer (not "bag '…': cannot create it: mcap '…': …").
+  EXPECT_EQ(none.output.find(missing), none.output.rfind(missing)) << none.output;
   EXPECT_TRUE(std::filesystem::exists(r.dir + "/none/tracks.jsonl"));
 
   // A file the disk cannot take (/dev/full): the error names it, the tracks are all there.

@@ -148,8 +148,8 @@ BagWriter::BagWriter(const std::string& path, const SensorRig& rig, TopicsConfig
     camera_frames.push_back(frames_.camera(i, rig_.cameras[i].name));
   frames_.cameras = std::move(camera_frames);
   checkDistinct(path, frames_, camera_topics_, rig_);
+  const std::string ext = std::filesystem::path(path).extension().string();
   try {
-    const std::string ext = std::filesystem::path(path).extension().string();
     if (ext == ".mcap") {
       mcap::WriterOptions options;
       options.zstd_level = file.zstd_level;
@@ -160,6 +160,8 @@ BagWriter::BagWriter(const std::string& path, const SensorRig& rig, TopicsConfig
       bag_->bag.open(path, rosbag::bagmode::Write);
     }
   } catch (const std::exception& e) {
+    // The MCAP and db3 writers name the file already; rosbag's message does not.
+    if (ext == ".mcap" || ext == ".db3") throw BagError(e.what());
     throw BagError("bag '" + path + "': cannot create it: " + e.what());
   }
   ros2_ = !bag_->ros1();
