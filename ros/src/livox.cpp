@@ -110,8 +110,12 @@ LidarScan LivoxDecoder::read(const std::uint8_t* data, std::size_t size,
                        std::to_string(points.count) + " points");
   }
   LidarScan scan;
-  scan.stamp = toSeconds(
-      ros::Time(m.load<std::uint32_t>(stamp.offset), m.load<std::uint32_t>(stamp.offset + 4)));
+  // The two words as the wire has them, as ROS's own deserializer reads a time (ros::Time's
+  // constructor normalises nsec and throws when that carries sec past 32 bits).
+  ros::Time header_stamp;
+  header_stamp.sec = m.load<std::uint32_t>(stamp.offset);
+  header_stamp.nsec = m.load<std::uint32_t>(stamp.offset + 4);
+  scan.stamp = toSeconds(header_stamp);
   const auto coordinate = [&](std::size_t at, const Member& c) {
     return c.kind == MsgKind::kFloat32 ? m.load<float>(at + c.offset)
                                        : narrow(m.load<double>(at + c.offset));

@@ -155,6 +155,19 @@ TEST(RosLivox, PointNumOffByOneIsRejected) {
   EXPECT_NE(e.find("point_num 4 but 3 points"), std::string::npos) << e;
 }
 
+// A header stamp whose nsec is 1e9 or more is read as the words are, as ROS's deserializer
+// reads every other message's stamp; ros::Time's constructor would have carried it past
+// 32 bits of seconds and thrown (found by the livox fuzz target).
+TEST(RosLivox, UnnormalisedStampIsReadAsItsWords) {
+  TempDir dir;
+  Raw raw = roundTrip(dir, scanMessage<livox::CustomMsg>());
+  for (std::size_t i = 4; i < 12; ++i) raw.data[i] = 0xff;  // after seq: sec, nsec
+  const LidarScan scan =
+      LivoxDecoder(raw.definition, "/livox/lidar").decode(raw.data.data(), raw.data.size());
+  EXPECT_DOUBLE_EQ(scan.stamp, 4294967295.0 + 4.294967295);
+  EXPECT_EQ(scan.points.size(), 3u);
+}
+
 TEST(RosLivox, EveryTruncationIsRejectedByName) {
   TempDir dir;
   const Raw raw = roundTrip(dir, scanMessage<livox::CustomMsg>());
