@@ -1,11 +1,12 @@
 // lvdot_listen: writes each /lvdot/obstacles message as a tracks.jsonl line (docs/formats.md §4),
-// for the integration test. Usage: lvdot_listen OUT.jsonl [IDLE_S [WAIT_S]]: exits once
+// for the integration test. Usage: lvdot_listen OUT.jsonl [IDLE_S [WAIT_S [LATENCY]]]: exits once
 // IDLE_S (default 3) passed without a message after the first one, or WAIT_S (default 60)
 // without any, or on SIGINT/SIGTERM; every line is flushed as it is written.
 // It also calls /lvdot/get_dynamic_obstacles once, at the first frames with a dynamic
 // obstacle after the 50th, and prints "query: N obstacles, ordered|UNORDERED". With
 // use_sim_time under `rosbag play --clock` it prints the latency seen from outside the
-// node: each frame's receipt on the ROS clock (the bag's) minus its stamp.
+// node: each frame's receipt on the ROS clock (the bag's) minus its stamp; LATENCY, if given,
+// gets a line "stamp latency_ms" per frame (the node soak reads it).
 #include <ros/callback_queue.h>
 #include <ros/ros.h>
 
@@ -14,6 +15,7 @@
 #include <cmath>
 #include <csignal>
 #include <cstdio>
+#include <fstream>
 #include <iostream>
 #include <string>
 
@@ -64,7 +66,7 @@ bool query(const lvdot::ObstacleFrame& frame) {
 int main(int argc, char** argv) {
   ros::init(argc, argv, "lvdot_listen", ros::init_options::NoSigintHandler);
   if (argc < 2) {
-    std::cerr << "usage: lvdot_listen OUT.jsonl [IDLE_S [WAIT_S]]\n";
+    std::cerr << "usage: lvdot_listen OUT.jsonl [IDLE_S [WAIT_S [LATENCY]]]\n";
     return 2;
   }
   const double idle = argc > 2 ? std::stod(argv[2]) : 3.0;
@@ -72,6 +74,9 @@ int main(int argc, char** argv) {
   std::signal(SIGINT, onSignal);
   std::signal(SIGTERM, onSignal);
   lvdot::TracksWriter tracks(argv[1]);
+  std::ofstream per_frame;
+  if (argc > 4) per_frame.open(argv[4]);
+  per_frame.precision(15);
   long received = 0;
   bool queried = false;
   lvdot::StageTimings latency;
@@ -79,7 +84,11 @@ int main(int argc, char** argv) {
   ros::NodeHandle nh;
   const auto on_array = [&](const boost::shared_ptr<const lvdot::ros1::msg::ObstacleArray>& m) {
     const ros::Time now = ros::Time::now();
-    if (!now.isZero()) latency.add("receipt", 1000.0 * (now - m->header.stamp).toSec());
+    if (!now.isZero()) {
+      const double ms = 1000.0 * (now - m->header.stamp).toSec();
+      latency.add("receipt", ms);
+      if (per_frame.is_open()) per_frame << m->header.stamp.toSec() << " " << ms << "\n";
+    }
     const lvdot::ObstacleFrame frame = lvdot::ros1::fromObstacleArray(*m);
     tracks.write(frame);
     ++received;

@@ -5,51 +5,15 @@
 # Usage: ros_integration.sh LVDOT LVDOT_NODE LVDOT_LISTEN   (LVDOT_KEEP=1 keeps the folder)
 set -euo pipefail
 lvdot=$1 node=$2 listen=$3
-py=/usr/bin/python3  # ROS's Python tools need Debian's interpreter, not pyenv's
-tmp=$(mktemp -d /tmp/lvdot_ros_it.XXXXXX)
-pids=()
-
-stop() {  # stop PID: SIGINT, then SIGKILL after 5 s
-  local pid=$1 i
-  kill -INT "$pid" 2>/dev/null || return 0
-  for i in $(seq 50); do kill -0 "$pid" 2>/dev/null || break; sleep 0.1; done
-  kill -KILL "$pid" 2>/dev/null || true
-  wait "$pid" 2>/dev/null || true
-}
-cleanup() {
-  local rc=$? pid
-  for pid in "${pids[@]}"; do  # only our children still running (a reaped PID may be reused)
-    jobs -p | grep -qx "$pid" && stop "$pid"
-  done
-  if [ "$rc" -ne 0 ] || [ -n "${LVDOT_KEEP:-}" ]; then
-    echo "ros_integration: logs kept in $tmp"
-    for f in "$tmp"/node.log "$tmp"/listen.log; do [ -f "$f" ] && { echo "--- $f"; tail -30 "$f"; }; done
-  else
-    rm -rf "$tmp"
-  fi
-  exit "$rc"
-}
-trap cleanup EXIT
-fail() { echo "ros_integration: FAIL: $*"; exit 1; }
-
-port=$("$py" -c 'import socket; s=socket.socket(); s.bind(("127.0.0.1", 0)); print(s.getsockname()[1])')
-export ROS_MASTER_URI=http://127.0.0.1:$port ROS_IP=127.0.0.1
-export ROS_HOME=$tmp/ros ROS_LOG_DIR=$tmp/ros/log
-unset ROS_HOSTNAME
-mkdir -p "$ROS_LOG_DIR"
-roscore -p "$port" >"$tmp/roscore.log" 2>&1 &
-pids+=($!)
+source "$(dirname "$0")/roscore_env.sh"
+start_roscore
 
 # While roscore starts (~4 s): the bag, and the reference run on it.
 # LVDOT_IT_SIM_ARGS adds options, e.g. "--camera-rate 30" for a 30 Hz camera.
 "$lvdot" sim --scenario office --seed 1 --duration 8 --out "$tmp/sim" ${LVDOT_IT_SIM_ARGS:-} >/dev/null
 "$lvdot" run --bag "$tmp/sim/scene.bag" --det2d "$tmp/sim/det2d.jsonl" --out "$tmp/run" >/dev/null
 
-for i in $(seq 30); do
-  timeout 4 rosparam list >/dev/null 2>&1 && break
-  [ "$i" -eq 30 ] && fail "roscore on port $port does not answer"
-  sleep 0.5
-done
+wait_roscore
 
 # The bag's clock for everyone, so that latency is receipt (or publication) minus stamp.
 rosparam set /use_sim_time true
@@ -60,11 +24,7 @@ pids+=($listen_pid)
 "$node" _det2d:="$tmp/sim/det2d.jsonl" _mode:=fused >"$tmp/node.log" 2>&1 &
 node_pid=$!
 pids+=($node_pid)
-for i in $(seq 40); do  # the node is up once its service is registered
-  timeout 4 rosservice list 2>/dev/null | grep -q /lvdot/get_dynamic_obstacles && break
-  [ "$i" -eq 40 ] && fail "lvdot_node did not come up"
-  sleep 0.25
-done
+wait_node
 sleep 1.5  # rosbag play waits only 0.2 s for its subscribers
 
 start=$(date +%s%N)
