@@ -34,6 +34,7 @@ struct DemoOptions {
   std::string video;        // --video FILE
   std::string video_still;  // --video-still FILE
   int video_height = VideoConfig{}.height;
+  SensorRates rates;
 };
 
 // --video: the primary camera's depth frames (the simulator renders no color images), or
@@ -77,7 +78,7 @@ int runAblation(const DemoOptions& o) {
   std::vector<std::pair<std::string, EvalResult>> rows;
   nlohmann::json report = nlohmann::json::object();
   for (const Mode mode : {Mode::kCamera, Mode::kLidar, Mode::kFused}) {
-    const ScenarioRun run = runScenario(config, o.scenario, o.seed, mode, o.duration);
+    const ScenarioRun run = runScenario(config, o.scenario, o.seed, mode, o.duration, o.rates);
     const EvalResult metrics = evaluateScored(run.truth, run.scored, EvalOptions{});
     rows.emplace_back(toString(mode), metrics);
     report[toString(mode)] = {{"metrics", toJson(metrics)}, {"timing", toJson(run.timings)}};
@@ -99,7 +100,7 @@ int runDemo(const DemoOptions& o) {
   TracksWriter tracks(o.out + "/tracks.jsonl");
   RunSinks sinks = demoSinks(o, config, mode);
   const ScenarioRun run = runScenario(
-      config, o.scenario, o.seed, mode, o.duration,
+      config, o.scenario, o.seed, mode, o.duration, o.rates,
       [&](const ObstacleFrame& f) { tracks.write(f); }, &sinks);
   const std::vector<TruthFrame>& truth = run.truth;
   writeTruth(o.out + "/truth.json", truth, run.meta);
@@ -182,6 +183,7 @@ Command addDemoCommand(CLI::App& app) {
   app.add_option("--duration", o->duration, "seconds to simulate")
       ->capture_default_str()
       ->check(CLI::Range(0.5, 3600.0));
+  addRateOptions(app, o->rates);
   return [o] { return runDemo(*o); };
 }
 

@@ -16,6 +16,7 @@
 #include "lvdot/sim/box_detector.hpp"
 #include "lvdot/sim/simulator.hpp"
 #include "lvdot_ros/bag_writer.hpp"
+#include "sensor_rates.hpp"
 
 namespace lvdot::cli {
 
@@ -27,9 +28,7 @@ struct SimCommandOptions {
   double duration = 20.0;
   std::string out = "lvdot-sim";
   std::string config;
-  double camera_rate = 15.0;     // depth and color frames per second
-  double lidar_rate = 10.0;      // LiDAR scans per second
-  int lidar_points = 0;          // rays per scan; 0: a Mid-360's 200k a second over the rate
+  SensorRates rates;
   bool compressed = false;       // images as image_transport's compressed topics
   double world_z_offset = 0.0;   // m, the odometry's world origin above the floor
   double lidar_pitch_deg = 0.0;  // the LiDAR's mount pitched (positive: forward beams down)
@@ -74,10 +73,7 @@ int runSim(const SimCommandOptions& o) {
   const Config config = o.config.empty() ? Config{} : loadConfig(o.config);
   sim::SimOptions options;  // as `lvdot demo` in the camera and fused modes
   options.duration = o.duration;
-  options.depth.rate = options.color.rate = o.camera_rate;
-  options.lidar.rate = o.lidar_rate;
-  options.lidar.points =
-      o.lidar_points > 0 ? o.lidar_points : static_cast<int>(std::lround(200000.0 / o.lidar_rate));
+  applyRates(o.rates, options);
   options.odometry.world_z_offset = o.world_z_offset;
   SensorRig rig = config.rig.toRig();
   // About the LiDAR's own y axis: the bag's tf_static reports the pitched mount.
@@ -124,16 +120,7 @@ Command addSimCommand(CLI::App& app) {
       ->capture_default_str()
       ->check(CLI::Range(0.5, 3600.0));
   app.add_option("--out", o->out, "output folder")->capture_default_str();
-  app.add_option("--camera-rate", o->camera_rate, "depth and color frames per second")
-      ->capture_default_str()
-      ->check(CLI::Range(1.0, 60.0));
-  app.add_option("--lidar-rate", o->lidar_rate, "LiDAR scans per second")
-      ->capture_default_str()
-      ->check(CLI::Range(1.0, 50.0));
-  app.add_option("--lidar-points", o->lidar_points,
-                 "rays per LiDAR scan (0: 200000 / lidar-rate, a Mid-360's points a second)")
-      ->capture_default_str()
-      ->check(CLI::Range(0, 1000000));
+  addRateOptions(app, o->rates);
   app.add_flag("--compressed", o->compressed,
                "write depth as <depth topic>/compressedDepth (16-bit PNG, lossless after the mm "
                "rounding) and color as <color topic>/compressed (JPEG), as image_transport "

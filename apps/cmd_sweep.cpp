@@ -21,6 +21,7 @@ struct SweepOptions {
   std::vector<std::string> modes{"lidar"};
   double duration = 20.0;
   std::string config;
+  SensorRates rates;
 };
 
 int runSweep(const SweepOptions& o) {
@@ -34,7 +35,7 @@ int runSweep(const SweepOptions& o) {
     for (const std::string& scenario : o.scenarios) {
       std::vector<EvalResult> runs;
       for (const std::uint64_t seed : o.seeds) {
-        const ScenarioRun run = runScenario(config, scenario, seed, mode, o.duration);
+        const ScenarioRun run = runScenario(config, scenario, seed, mode, o.duration, o.rates);
         runs.push_back(evaluateScored(run.truth, run.scored));
         timings.merge(run.timings);
         std::cerr << "lvdot sweep: " << toString(mode) << " " << scenario << " seed " << seed
@@ -71,6 +72,7 @@ Command addSweepCommand(CLI::App& app) {
       ->capture_default_str()
       ->check(CLI::Range(0.5, 3600.0));
   app.add_option("--config", o->config, "YAML configuration read over the defaults");
+  addRateOptions(app, o->rates);
   return [o] { return runSweep(*o); };
 }
 

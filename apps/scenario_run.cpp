@@ -5,11 +5,12 @@
 namespace lvdot::cli {
 
 ScenarioRun runScenario(const Config& config, const std::string& scenario, std::uint64_t seed,
-                        Mode mode, double duration,
+                        Mode mode, double duration, const SensorRates& rates,
                         const std::function<void(const ObstacleFrame&)>& on_frame,
                         RunSinks* sinks) {
   sim::SimOptions options;
   options.duration = duration;
+  applyRates(rates, options);
   options.depth.enabled = mode != Mode::kLidar;
   options.color.enabled = mode != Mode::kLidar;  // the camera modes use the 2D boxes
   sim::Simulator simulator(scenario, seed, config.rig.toRig(), options);

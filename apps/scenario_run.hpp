@@ -10,6 +10,7 @@
 #include "lvdot/pipeline/pipeline.hpp"
 #include "lvdot/sim/simulator.hpp"
 #include "run_sinks.hpp"
+#include "sensor_rates.hpp"
 
 namespace lvdot::cli {
 
@@ -30,7 +31,7 @@ struct ScenarioRun {
 // output frame is also handed to `on_frame` as it is produced (may be empty), and the
 // messages and frames to `sinks` (may be null; finished here).
 ScenarioRun runScenario(const Config& config, const std::string& scenario, std::uint64_t seed,
-                        Mode mode, double duration,
+                        Mode mode, double duration, const SensorRates& rates = {},
                         const std::function<void(const ObstacleFrame&)>& on_frame = {},
                         RunSinks* sinks = nullptr);
 

@@ -89,6 +89,8 @@ void visitDynamic(DynamicConfig& c, V& v) {
           "s, compare with the newest scene at least this old", kNonNegative);
   v.field("reference_span_s", c.reference_span_s,
           "s of scans ending at that one merged into the reference", kNonNegative);
+  v.field("reference_voxel", c.reference_voxel,
+          "m, voxel the merged reference is filtered at (<= 0: not filtered)");
   v.field("visibility_bin_deg", c.visibility_bin_deg,
           "deg, bins of the earlier scan's range image (< 0: no visibility check)");
   v.field("min_hits", c.min_hits, "detections before the speed counts", Range{1, 1000});

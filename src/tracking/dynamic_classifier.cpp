@@ -4,6 +4,7 @@
 #include <cmath>
 #include <limits>
 
+#include "lvdot/core/voxel_filter.hpp"
 #include "lvdot/tracking/frame_period.hpp"
 
 namespace lvdot {
@@ -118,6 +119,7 @@ PastScene SceneHistory::past(double stamp, double period) {
       if (it != newest && !(newest->stamp - it->stamp < config_.reference_span_s - slack)) break;
       merged_.insert(merged_.end(), it->cloud.begin(), it->cloud.end());
     }
+    if (config_.reference_voxel > 0.0) merged_ = voxelDownsample(merged_, config_.reference_voxel);
     reference_.assign(merged_, 2.0 * config_.displacement_threshold);
     // Visibility from the newest reference scan alone: its origin is exact.
     if (config_.visibility_bin_deg > 0.0)

@@ -33,6 +33,14 @@ struct DynamicConfig {
   // ... merged with the scans of this long before it, itself included (3 scans at 10 Hz):
   // a denser reference, with as many points at 20 Hz (half the points a scan) as at 10 Hz.
   double reference_span_s = 0.3;
+  // ... and voxel-filtered at this size: a point per voxel, so that the reference's density
+  // is set here, not by how many scans went in (6 at 20 Hz, 3 at 10 Hz) or how dense the
+  // sensor is. A walker overlaps their own earlier body; against a dense reference every
+  // point of the overlap finds a neighbour, against the filtered one fewer do (measured on
+  // seeds 1-3: LiDAR F1@0.5 0.778 -> 0.796 at 10 Hz, 0.743 -> 0.766 at 20 Hz; held out
+  // 0.799 -> 0.808). A static surface's point lies within voxel / sqrt(2) of a centroid:
+  // at most 0.2 keeps that under the 0.15 m threshold. <= 0: the scans' points as they are.
+  double reference_voxel = 0.2;  // m
   // A point counts only where that earlier scan could see: where its ray stopped short
   // (the place was hidden behind someone) the point says nothing. < 0 disables.
   double visibility_bin_deg = 2.0;  // degrees per bin of the earlier scan's range image
