@@ -106,6 +106,8 @@ void visitLidar(LidarDetectorConfig& c, V& v) {
   v.field("max_points", c.max_points, "N_max: the voxel filter caps the cloud at this size",
           Range{1, 1e7});
   v.field("voxel_size", c.voxel_size, "m, starting voxel of that cap", kPositive);
+  v.field("integration_s", c.integration_s,
+          "s of scans clustered together (a 20 Hz scan with the one before; <= 0: one scan)");
   v.section("dbscan", [&] {
     v.field("radius", c.dbscan.radius, "m, neighbourhood radius (a distance, not squared)",
             kPositive);

@@ -18,6 +18,16 @@ std::uint64_t scanSeed(std::uint64_t seed, double stamp) {
 
 }  // namespace
 
+Cloud LidarDetector::preprocess(const LidarScan& scan, const Pose& world_from_lidar,
+                                std::size_t* non_finite) const {
+  const ScanFilterConfig filter{config_.min_range, config_.max_range, config_.ground_height,
+                                config_.roof_height, config_.sigma_dist};
+  Rng rng(scanSeed(config_.seed, scan.stamp));
+  Cloud kept;
+  preprocessScan(scan.points, world_from_lidar, filter, rng, kept, non_finite);
+  return kept;
+}
+
 Cloud LidarDetector::filter(const LidarScan& scan, const Pose& world_from_lidar,
                             std::size_t* non_finite) const {
   const ScanFilterConfig filter{config_.min_range, config_.max_range, config_.ground_height,
@@ -31,15 +41,29 @@ Cloud LidarDetector::filter(const LidarScan& scan, const Pose& world_from_lidar,
 LidarDetections LidarDetector::detect(const LidarScan& scan, const Pose& world_from_lidar) const {
   LidarDetections out;
   out.cloud = filter(scan, world_from_lidar, &out.non_finite);
+  out.detections = cluster(out.cloud, world_from_lidar);
+  return out;
+}
+
+LidarDetections LidarDetector::detectPoints(const Cloud& world_points,
+                                            const Pose& world_from_lidar) const {
+  LidarDetections out;
+  out.cloud =
+      capPoints(world_points, config_.voxel_size, static_cast<std::size_t>(config_.max_points));
+  out.detections = cluster(out.cloud, world_from_lidar);
+  return out;
+}
+
+std::vector<Detection> LidarDetector::cluster(const Cloud& cloud,
+                                              const Pose& world_from_lidar) const {
   ClusterLimits limits =
       clusterLimits(config_.max_object_size, config_.min_object_height, config_.roof_height,
                     config_.structure_top_margin, config_.split);
   if (config_.min_elevation_deg > -90.0) limits.cut_elevation_deg = config_.min_elevation_deg;
   limits.ground_height = config_.ground_height;
   limits.world_from_sensor = world_from_lidar.linear();
-  out.detections = clusterAndBox(out.cloud, world_from_lidar.translation(), config_.dbscan, limits,
-                                 box_config_, kFromLidar);
-  return out;
+  return clusterAndBox(cloud, world_from_lidar.translation(), config_.dbscan, limits, box_config_,
+                       kFromLidar);
 }
 
 }  // namespace lvdot

@@ -26,10 +26,10 @@ void Pipeline::detectLidar(const SyncFrame& frame, Detected& out, StageTimings& 
       moved = deskewScan(scan, world_from_lidar, pose_at, &deskew_);
     }
     ScopedTimer t(timings, "lidar detection");
-    det = lidar_.detect(moved, world_from_lidar);
+    det = detectScan(moved, world_from_lidar);
   } else {  // no per-point times: the scan as measured, from the pose at its stamp
     ScopedTimer t(timings, "lidar detection");
-    det = lidar_.detect(scan, world_from_lidar);
+    det = detectScan(scan, world_from_lidar);
   }
   ++counters_.scans_processed;
   counters_.non_finite_points += static_cast<long>(det.non_finite);
@@ -37,6 +37,18 @@ void Pipeline::detectLidar(const SyncFrame& frame, Detected& out, StageTimings& 
   out.cloud = std::move(det.cloud);
   out.origin = world_from_lidar.translation();
   out.lidar_rotation = world_from_lidar.linear();
+}
+
+// The scan alone, or with the earlier scans of lidar.integration_s (ScanWindow).
+LidarDetections Pipeline::detectScan(const LidarScan& scan, const Pose& world_from_lidar) {
+  if (!(config_.lidar.integration_s > 0.0)) return lidar_.detect(scan, world_from_lidar);
+  std::size_t non_finite = 0;
+  const Cloud& points =
+      lidar_window_.add(scan.stamp, lidar_.preprocess(scan, world_from_lidar, &non_finite),
+                        config_.lidar.integration_s);
+  LidarDetections det = lidar_.detectPoints(points, world_from_lidar);
+  det.non_finite = non_finite;
+  return det;
 }
 
 void Pipeline::detectDepth(const SyncFrame& frame, Detected& out, StageTimings& timings) {

@@ -1,6 +1,7 @@
 #pragma once
 // LiDAR detection (paper §III-A): scan → filtered world cloud → DBSCAN → whole boxes.
 #include <cstdint>
+#include <string>
 
 #include "lvdot/core/dbscan.hpp"
 #include "lvdot/core/pose.hpp"
@@ -10,14 +11,19 @@
 namespace lvdot {
 
 struct LidarDetectorConfig {
-  double min_range = 0.3;             // m, sensor frame; closer returns hit the robot itself
-  double max_range = 15.0;            // m, indoor obstacles further away do not matter yet
-  double ground_height = 0.2;         // m above the floor; points at or below are floor
-  double roof_height = 2.0;           // m above the floor; points at or above are ceiling
-  double sigma_dist = 6.0;            // m, thinning: keep probability exp(−d/σ²)
-  int max_points = 3000;              // N_max: the voxel filter caps the cloud at this many points
-  double voxel_size = 0.1;            // m, starting voxel of that cap
-  DbscanConfig dbscan{0.3, 10, 5.0};  // radius (m), min points, density range (m)
+  double min_range = 0.3;      // m, sensor frame; closer returns hit the robot itself
+  double max_range = 15.0;     // m, indoor obstacles further away do not matter yet
+  double ground_height = 0.2;  // m above the floor; points at or below are floor
+  double roof_height = 2.0;    // m above the floor; points at or above are ceiling
+  double sigma_dist = 6.0;     // m, thinning: keep probability exp(−d/σ²)
+  int max_points = 3000;       // N_max: the voxel filter caps the cloud at this many points
+  double voxel_size = 0.1;     // m, starting voxel of that cap
+  // Points of the scans of the last integration_s seconds are clustered together
+  // (ScanWindow): at a 20 Hz LiDAR each scan with the one before it, so that DBSCAN's core
+  // points, the structure check and the whole boxes see the density of 0.1 s of points,
+  // which they were tuned on, at every rate. <= 0: each scan alone.
+  double integration_s = 0.1;                      // s
+  DbscanConfig dbscan{0.3, 10, 5.0};               // radius (m), min points, density range (m)
   Eigen::Vector3d max_object_size{3.0, 3.0, 2.0};  // m, larger clusters are structure (walls)
   double min_object_height = 0.3;                  // m, flatter clusters are clutter on the floor
   // ... unless their bottom lies on the beams' lower edge (Mid-360: -7°): cut by the field of
@@ -56,7 +62,16 @@ class LidarDetector {
   // The filtering half alone (range, world, height band, thinning, cap).
   Cloud filter(const LidarScan& scan, const Pose& world_from_lidar, std::size_t* non_finite) const;
 
+  // The two halves apart, for points of several scans clustered together (ScanWindow): the
+  // scan's world points within range and height band, thinned; then the cap and the
+  // clustering of `world_points` seen from `world_from_lidar` (the newest scan's pose).
+  Cloud preprocess(const LidarScan& scan, const Pose& world_from_lidar,
+                   std::size_t* non_finite) const;
+  LidarDetections detectPoints(const Cloud& world_points, const Pose& world_from_lidar) const;
+
  private:
+  std::vector<Detection> cluster(const Cloud& cloud, const Pose& world_from_lidar) const;
+
   LidarDetectorConfig config_;
   WholeBoxConfig box_config_;
 };

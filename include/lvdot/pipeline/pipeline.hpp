@@ -27,6 +27,7 @@
 #include "lvdot/fusion/fusion.hpp"
 #include "lvdot/lidar/deskew.hpp"
 #include "lvdot/lidar/lidar_detector.hpp"
+#include "lvdot/lidar/scan_window.hpp"
 #include "lvdot/pipeline/mode.hpp"
 #include "lvdot/pipeline/pipeline_state.hpp"
 #include "lvdot/pipeline/sync_frame.hpp"
@@ -89,6 +90,7 @@ class Pipeline {
   void checkCamera(const SensorMessage& message) const;
   ObstacleFrame tick(SyncFrame& frame);
   void detectLidar(const SyncFrame& frame, Detected& out, StageTimings& timings);
+  LidarDetections detectScan(const LidarScan& scan, const Pose& world_from_lidar);
   void detectDepth(const SyncFrame& frame, Detected& out, StageTimings& timings);
   std::vector<CameraView> viewsOf(const SyncFrame& frame, StageTimings& timings);
   std::vector<Detection> fuseFrame(Detected& detected);
@@ -99,6 +101,7 @@ class Pipeline {
   SensorRig rig_;
   Synchronizer sync_;
   LidarDetector lidar_;
+  ScanWindow lidar_window_;  // the scans of lidar.integration_s, for detectScan
   VisualDepthDetector depth_;
   std::unique_ptr<Detector2D> color_;
   Tracker tracker_;

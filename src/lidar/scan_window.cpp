@@ -1,0 +1,20 @@
+#include "lvdot/lidar/scan_window.hpp"
+
+#include <algorithm>
+
+namespace lvdot {
+
+const Cloud& ScanWindow::add(double stamp, Cloud points, double integration_s) {
+  // A stamp that goes back (a restarted recording) starts the window again.
+  if (!scans_.empty() && !(stamp > scans_.back().stamp)) scans_.clear();
+  const double period = scans_.empty() ? 0.0 : stamp - scans_.back().stamp;
+  const double reach = integration_s - 0.45 * period;
+  while (!scans_.empty() && (scans_.size() >= kMaxScans || !(stamp - scans_.front().stamp < reach)))
+    scans_.pop_front();
+  scans_.push_back({stamp, std::move(points)});
+  merged_.clear();
+  for (const Scan& s : scans_) merged_.insert(merged_.end(), s.points.begin(), s.points.end());
+  return merged_;
+}
+
+}  // namespace lvdot
