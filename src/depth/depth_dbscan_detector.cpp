@@ -103,9 +103,10 @@ DepthDetections DepthDbscanDetector::detect(const DepthFrame& frame, const Pinho
   DepthDetections out;
   out.cloud = filter(frame, camera, world_from_camera);
   if (out.cloud.empty()) return out;
-  const ClusterLimits limits =
+  ClusterLimits limits =
       clusterLimits(config_.max_object_size, config_.min_object_height, config_.roof_height,
                     config_.structure_top_margin, config_.split);
+  limits.walls = config_.walls;
   out.detections = clusterAndBox(out.cloud, world_from_camera.translation(), config_.dbscan, limits,
                                  box_config_, kFromDepth);
   return out;

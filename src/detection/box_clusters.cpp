@@ -64,12 +64,45 @@ ClusterLimits clusterLimits(const Eigen::Vector3d& max_size, double min_height, 
   return limits;
 }
 
+namespace {
+
+// What boxClusters drops as structure: too large, or reaching the roof band.
+bool structureSized(const Cloud& cluster, const ClusterLimits& limits) {
+  const Box3 visible = boundingBox(cluster);
+  return (visible.size.array() > limits.max_size.array()).any() ||
+         visible.max().z() >= limits.max_top;
+}
+
+// Each structure-sized cluster replaced by the clusters of its points off its walls.
+std::vector<Cloud> withoutWalls(std::vector<Cloud> clusters, const DbscanConfig& dbscan_config,
+                                const ClusterLimits& limits) {
+  std::vector<Cloud> out;
+  out.reserve(clusters.size());
+  for (Cloud& cluster : clusters) {
+    if (!structureSized(cluster, limits)) {
+      out.push_back(std::move(cluster));
+      continue;
+    }
+    const Cloud rest = stripWalls(cluster, limits.walls);
+    if (rest.size() == cluster.size()) {
+      out.push_back(std::move(cluster));  // no wall in it: dropped as before
+      continue;
+    }
+    for (Cloud& part : clustersFromLabels(rest, dbscan(rest, dbscan_config)))
+      out.push_back(std::move(part));
+  }
+  return out;
+}
+
+}  // namespace
+
 std::vector<Detection> clusterAndBox(const Cloud& cloud, const Eigen::Vector3d& viewpoint,
                                      DbscanConfig dbscan_config, const ClusterLimits& limits,
                                      const WholeBoxConfig& box_config, std::uint8_t source) {
   dbscan_config.origin = viewpoint.cast<float>();
-  const std::vector<int> labels = dbscan(cloud, dbscan_config);
-  return boxClusters(clustersFromLabels(cloud, labels), viewpoint, limits, box_config, source);
+  std::vector<Cloud> clusters = clustersFromLabels(cloud, dbscan(cloud, dbscan_config));
+  if (limits.walls.enabled) clusters = withoutWalls(std::move(clusters), dbscan_config, limits);
+  return boxClusters(std::move(clusters), viewpoint, limits, box_config, source);
 }
 
 }  // namespace lvdot

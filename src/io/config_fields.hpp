@@ -95,6 +95,17 @@ void visitSplit(ClusterSplitConfig& c, V& v) {
 }
 
 template <class V>
+void visitWalls(WallStripConfig& c, V& v) {
+  v.field("enabled", c.enabled, "take the walls out of structure-sized clusters, cluster again");
+  v.field("inlier_distance", c.inlier_distance, "m from a wall's plane a point is on it",
+          kPositive);
+  v.field("min_length", c.min_length, "m along its plane a wall's points must span", kPositive);
+  v.field("min_fraction", c.min_fraction, "of the cluster's points a wall must hold", kUnit);
+  v.field("max_planes", c.max_planes, "walls taken out of one cluster", Range{1, 16});
+  v.field("iterations", c.iterations, "RANSAC trials per wall", Range{1, 1e5});
+}
+
+template <class V>
 void visitLidar(LidarDetectorConfig& c, V& v) {
   v.field("min_range", c.min_range, "m, closer returns (the robot itself) are dropped",
           kNonNegative);
@@ -122,6 +133,7 @@ void visitLidar(LidarDetectorConfig& c, V& v) {
   v.field("min_elevation_deg", c.min_elevation_deg,
           "lower beam edge: flat clusters cut by it are kept (<= -90: off)", Range{-180.0, 90.0});
   v.section("split", [&] { visitSplit(c.split, v); });
+  v.section("walls", [&] { visitWalls(c.walls, v); });
   v.field("structure_top_margin", c.structure_top_margin,
           "m, clusters reaching this close to roof_height are structure (< 0: off)");
   v.field("seed", c.seed, "thinning seed (the scan stamp is mixed in)");
@@ -169,6 +181,7 @@ void visitDepth(DepthDetectorConfig& c, V& v) {
   v.field("structure_top_margin", c.structure_top_margin,
           "m, clusters reaching this close to roof_height are structure (< 0: off)");
   v.section("split", [&] { visitSplit(c.split, v); });
+  v.section("walls", [&] { visitWalls(c.walls, v); });
 }
 
 template <class V>

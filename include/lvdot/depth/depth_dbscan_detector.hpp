@@ -32,6 +32,7 @@ struct DepthDetectorConfig {
   // Clusters reaching within this of roof_height continue above the band (walls, pillars).
   double structure_top_margin = 0.05;  // m, < 0 disables
   ClusterSplitConfig split;            // a person and the cart or table they touch, apart
+  WallStripConfig walls;               // a person and the wall they walk along, apart
 };
 
 struct DepthDetections {

@@ -10,6 +10,7 @@
 #include "lvdot/core/dbscan.hpp"
 #include "lvdot/core/types.hpp"
 #include "lvdot/detection/cluster_split.hpp"
+#include "lvdot/detection/wall_strip.hpp"
 #include "lvdot/detection/whole_box.hpp"
 
 namespace lvdot {
@@ -21,6 +22,9 @@ struct ClusterLimits {
   double min_height = 0.3;                  // m, visible box
   double max_top = 1e9;                     // m, world z the visible top must stay below
   ClusterSplitConfig split{false, 1.2, 0.05, 8};
+  // Clusters too large or reaching the roof band lose their walls and are clustered again
+  // (clusterAndBox): a person walking along a wall is not dropped with it.
+  WallStripConfig walls{false};
   // The sensor's lower beam edge (elevation from the viewpoint, degrees; NaN: none). A
   // cluster flatter than min_height whose bottom lies on that edge, above the floor band,
   // was cut by the field of view — the top of a cart or a chair seen from close by — not

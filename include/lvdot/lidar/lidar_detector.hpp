@@ -33,6 +33,7 @@ struct LidarDetectorConfig {
   // tall shelves seen between occlusion shadows, not obstacles that move. < 0 disables.
   double structure_top_margin = 0.05;  // m
   ClusterSplitConfig split;            // a person and the cart or table they touch, apart
+  WallStripConfig walls;               // a person and the wall they walk along, apart
   std::uint64_t seed = 1;              // thinning seed; the scan stamp is mixed in per scan
   // A sweep takes ~0.1 s: yawing at 1 rad/s smears a point 10 m away by up to 1 m. With
   // per-point times, each point goes to the world with the body pose at its own time.
