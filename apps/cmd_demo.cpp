@@ -161,7 +161,7 @@ int runDemo(const DemoOptions& o) {
 
 Command addDemoCommand(CLI::App& app) {
   auto o = std::make_shared<DemoOptions>();
-  app.add_option("--scenario", o->scenario, "office, corridor, crowd or moving_robot")
+  app.add_option("--scenario", o->scenario, "office, corridor, crowd, moving_robot or groups")
       ->capture_default_str();
   app.add_option("--seed", o->seed, "seed of the simulated world and sensors")
       ->capture_default_str();

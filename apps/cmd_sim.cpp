@@ -112,7 +112,7 @@ int runSim(const SimCommandOptions& o) {
 
 Command addSimCommand(CLI::App& app) {
   auto o = std::make_shared<SimCommandOptions>();
-  app.add_option("--scenario", o->scenario, "office, corridor, crowd or moving_robot")
+  app.add_option("--scenario", o->scenario, "office, corridor, crowd, moving_robot or groups")
       ->capture_default_str();
   app.add_option("--seed", o->seed, "seed of the simulated world and sensors")
       ->capture_default_str();

@@ -32,7 +32,7 @@ TEST(SimWorld, UnknownPresetThrowsListingValidNames) {
       EXPECT_NE(msg.find(name), std::string::npos) << name;
   }
   EXPECT_THROW(Simulator("nope", 1), std::invalid_argument);
-  EXPECT_EQ(presetNames().size(), 4u);
+  EXPECT_EQ(presetNames().size(), 5u);
 }
 
 TEST(SimWorld, PresetsHaveTheirRoomsPeopleAndRobots) {
@@ -225,4 +225,36 @@ TEST(SimWorld, CartSwingsRoundItsPusherWithoutJumps) {
     }
   }
   EXPECT_GT(carts, 2);
+}
+
+// The groups preset: most people walk in pairs or triples abreast, on one path, their bodies
+// the group's gap apart across the heading at every instant (turns included), at one speed.
+TEST(SimWorld, GroupsWalkAbreastAtTheirGap) {
+  int grouped = 0, people = 0;
+  for (std::uint64_t seed = 1; seed <= 3; ++seed) {
+    const World w = makeWorld("groups", seed);
+    people += static_cast<int>(w.people.size());
+    EXPECT_TRUE(w.carts.empty());
+    for (std::size_t i = 0; i + 1 < w.people.size(); ++i) {
+      const Person& a = w.people[i];
+      const Person& b = w.people[i + 1];
+      if (a.lateral == 0.0 || b.lateral == 0.0 || b.lateral > a.lateral) continue;
+      if (a.path.pieces().size() != b.path.pieces().size()) continue;
+      ++grouped;
+      const double gap = a.lateral - b.lateral - a.radius - b.radius;
+      EXPECT_GE(gap, 0.1 - 1e-9) << seed;
+      EXPECT_LE(gap, 0.5 + 1e-9) << seed;
+      for (double t = 0.0; t <= w.duration; t += 0.05) {
+        const Eigen::Vector2d h = a.path.heading(t);
+        const Eigen::Vector2d d = a.positionAt(t) - b.positionAt(t);
+        ASSERT_NEAR(d.norm(), a.lateral - b.lateral, 1e-9) << seed << " t=" << t;
+        ASSERT_NEAR(d.dot(h), 0.0, 1e-9) << seed << " t=" << t;  // side by side
+        if (a.path.velocity(t).norm() > 0.0) {
+          ASSERT_NEAR((a.velocityAt(t) - b.velocityAt(t)).norm(), 0.0, 1e-6) << seed;
+        }
+      }
+    }
+  }
+  EXPECT_GE(people, 18);           // about ten a scene
+  EXPECT_GE(grouped, people / 3);  // pairs of neighbours in a group
 }

@@ -7,7 +7,27 @@
 
 namespace lvdot::sim {
 
+std::vector<double> abreastOffsets(const WalkerSpec& spec) {
+  std::vector<double> radii{spec.radius};
+  for (const Companion& c : spec.companions) radii.push_back(c.radius);
+  double width = spec.abreast_gap * static_cast<double>(radii.size() - 1);
+  for (const double r : radii) width += 2.0 * r;
+  std::vector<double> out;
+  double from_left = 0.0;
+  for (const double r : radii) {
+    out.push_back(0.5 * width - (from_left + r));
+    from_left += 2.0 * r + spec.abreast_gap;
+  }
+  return out;
+}
+
 namespace {
+
+// Half the width of what walks: the walker, or its group abreast.
+double halfWidth(const WalkerSpec& s) {
+  if (s.companions.empty()) return s.radius;
+  return abreastOffsets(s).front() + s.radius;
+}
 
 // A walker already planned (or being planned): its body and, maybe, its cart.
 struct Agent {
@@ -45,7 +65,16 @@ class Planner {
 
 std::vector<Footprint> Planner::footprints(const WalkerSpec& s, const Eigen::Vector2d& p,
                                            const Eigen::Vector2d& heading) const {
-  std::vector<Footprint> out{Footprint::disc(p, s.radius)};
+  std::vector<Footprint> out;
+  if (s.companions.empty()) {
+    out.push_back(Footprint::disc(p, s.radius));
+  } else {
+    const Eigen::Vector2d left(-heading.y(), heading.x());
+    const std::vector<double> offsets = abreastOffsets(s);
+    out.push_back(Footprint::disc(p + offsets[0] * left, s.radius));
+    for (std::size_t i = 0; i < s.companions.size(); ++i)
+      out.push_back(Footprint::disc(p + offsets[i + 1] * left, s.companions[i].radius));
+  }
   if (s.pushes_cart) {
     Cart cart;
     cart.size = s.cart_size;
@@ -65,7 +94,8 @@ bool Planner::staticClear(const WalkerSpec& s, const Eigen::Vector2d& p,
   return true;
 }
 
-// The cart swung round its standing pusher from heading a to b clears walls and clutter.
+// The cart swung round its standing pusher (or a group turning round its middle) from
+// heading a to b clears walls and clutter.
 bool Planner::turnClear(const WalkerSpec& s, const Eigen::Vector2d& p, const Eigen::Vector2d& a,
                         const Eigen::Vector2d& b) const {
   Trajectory turn(p, a);
@@ -112,7 +142,7 @@ bool Planner::dynamicClear(const Agent& me, double t_from, double t_to) const {
 }
 
 Eigen::Vector2d Planner::samplePoint(const WalkerSpec& s) {
-  const double inset = s.radius + cfg_.obstacle_margin;
+  const double inset = halfWidth(s) + cfg_.obstacle_margin;
   return {rng_.uniform(world_.room.min.x() + inset, world_.room.max.x() - inset),
           rng_.uniform(world_.room.min.y() + inset, world_.room.max.y() - inset)};
 }
@@ -120,7 +150,7 @@ Eigen::Vector2d Planner::samplePoint(const WalkerSpec& s) {
 Eigen::Vector2d Planner::sampleGoal(const WalkerSpec& s, const Eigen::Vector2d& from,
                                     double& direction) {
   const Room& room = world_.room;
-  const double inset = s.radius + cfg_.obstacle_margin + (s.pushes_cart ? 1.1 : 0.0);
+  const double inset = halfWidth(s) + cfg_.obstacle_margin + (s.pushes_cart ? 1.1 : 0.0);
   const double lo_x = room.min.x() + inset, hi_x = room.max.x() - inset;
   if (cfg_.corridor) {
     // To and fro along the corridor; turn round at its ends.
@@ -142,7 +172,7 @@ Eigen::Vector2d Planner::sampleGoal(const WalkerSpec& s, const Eigen::Vector2d& 
   if (rng_.bernoulli(0.5)) {
     const double ny = rng_.normal(0, 1.0);  // sequenced, y first: the order first used
     const Eigen::Vector2d noise(rng_.normal(0, 1.0), ny);
-    const Eigen::Vector2d m = Eigen::Vector2d::Constant(s.radius + cfg_.obstacle_margin);
+    const Eigen::Vector2d m = Eigen::Vector2d::Constant(halfWidth(s) + cfg_.obstacle_margin);
     return (2.0 * centre - from + noise).cwiseMax(room.min + m).cwiseMin(room.max - m);
   }
   return samplePoint(s);
@@ -162,10 +192,11 @@ bool Planner::extend(Agent& me, double& direction) {
     const double pause = rng_.uniform(0.0, cfg_.max_pause);
     const Eigen::Vector2d dir_to_goal = (goal - from).normalized();
     const double turn = turnSeconds(me.path.endHeading(), dir_to_goal);
-    if (me.spec.pushes_cart && !turnClear(me.spec, from, me.path.endHeading(), dir_to_goal))
-      continue;
+    // A cart is swung round, not flipped; a group turns round its middle, no one jumping.
+    const bool swings = me.spec.pushes_cart || !me.spec.companions.empty();
+    if (swings && !turnClear(me.spec, from, me.path.endHeading(), dir_to_goal)) continue;
     for (const double wait : kWaits) {
-      if (me.spec.pushes_cart && wait < turn) continue;  // a cart is swung round, not flipped
+      if (swings && wait < turn) continue;
       Agent cand = me;
       cand.path.wait(wait, dir_to_goal);
       cand.path.moveTo(goal, speed);
@@ -220,7 +251,17 @@ void planWalkers(World& world, const std::vector<WalkerSpec>& walkers, const Pla
     const std::optional<Agent> agent = planner.plan(walkers[i], direction);
     if (!agent) continue;
     planner.accept(*agent);
-    world.people.push_back(Person{0, agent->spec.radius, agent->spec.height, agent->path});
+    const WalkerSpec& spec = agent->spec;
+    if (!spec.companions.empty()) {  // a group: one person per member, on the same path
+      const std::vector<double> offsets = abreastOffsets(spec);
+      world.people.push_back(Person{0, spec.radius, spec.height, agent->path, offsets[0]});
+      for (std::size_t k = 0; k < spec.companions.size(); ++k) {
+        const Companion& c = spec.companions[k];
+        world.people.push_back(Person{0, c.radius, c.height, agent->path, offsets[k + 1]});
+      }
+      continue;
+    }
+    world.people.push_back(Person{0, spec.radius, spec.height, agent->path, 0.0});
     if (agent->spec.pushes_cart) {
       Cart cart;
       cart.pusher = static_cast<int>(world.people.size()) - 1;

@@ -18,6 +18,11 @@ struct PresetSpec {
   double cart_probability;
   bool moving_robot;
   bool corridor;
+  // Groups walking side by side: people_min / max count walking units, each of one, two
+  // (pair_fraction) or three (triple_fraction) people, gap_min..gap_max between bodies.
+  bool groups = false;
+  double pair_fraction = 0.0, triple_fraction = 0.0;
+  double gap_min = 0.0, gap_max = 0.0;
 };
 
 PresetSpec specFor(const std::string& name) {
@@ -25,6 +30,8 @@ PresetSpec specFor(const std::string& name) {
   if (name == "corridor") return {30.0, 3.0, 0, 2, 2, 4, 0.3, false, true};
   if (name == "crowd") return {12.0, 10.0, 1, 2, 8, 8, 0.3, false, false};
   if (name == "moving_robot") return {10.0, 8.0, 4, 6, 4, 4, 0.5, true, false};
+  if (name == "groups")
+    return {12.0, 10.0, 1, 2, 5, 5, 0.0, false, false, true, 0.5, 0.3, 0.1, 0.5};
   std::string list;
   for (const std::string& n : presetNames()) list += (list.empty() ? "" : ", ") + n;
   throw std::invalid_argument("unknown scenario '" + name + "'; valid scenarios: " + list);
@@ -149,6 +156,21 @@ void placePeople(World& w, const PresetSpec& spec, Rng& rng, double duration) {
     s.height = rng.uniform(1.5, 1.9);
   }
   if (count > 0 && rng.bernoulli(spec.cart_probability)) walkers[0].pushes_cart = true;
+  if (spec.groups) {
+    for (WalkerSpec& s : walkers) {
+      const double size = rng.uniform();
+      const int members = size < spec.triple_fraction                        ? 3
+                          : size < spec.triple_fraction + spec.pair_fraction ? 2
+                                                                             : 1;
+      for (int k = 1; k < members; ++k) {
+        Companion c;
+        c.radius = rng.uniform(0.22, 0.28);
+        c.height = rng.uniform(1.5, 1.9);
+        s.companions.push_back(c);
+      }
+      s.abreast_gap = rng.uniform(spec.gap_min, spec.gap_max);
+    }
+  }
   PlannerConfig config;
   config.horizon = duration + 1.0;
   config.corridor = spec.corridor;
@@ -162,7 +184,8 @@ void placePeople(World& w, const PresetSpec& spec, Rng& rng, double duration) {
 }  // namespace
 
 const std::vector<std::string>& presetNames() {
-  static const std::vector<std::string> names = {"office", "corridor", "crowd", "moving_robot"};
+  static const std::vector<std::string> names = {"office", "corridor", "crowd", "moving_robot",
+                                                 "groups"};
   return names;
 }
 

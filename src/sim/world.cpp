@@ -35,6 +35,21 @@ Box3 cartBox(const Cart& cart, double pusher_radius, const Eigen::Vector2d& posi
               Eigen::Vector3d(2.0 * half.x(), 2.0 * half.y(), height)};
 }
 
+Eigen::Vector2d Person::positionAt(double t) const {
+  if (lateral == 0.0) return path.position(t);
+  const Eigen::Vector2d h = path.heading(t);
+  return path.position(t) + lateral * Eigen::Vector2d(-h.y(), h.x());
+}
+
+Eigen::Vector2d Person::velocityAt(double t) const {
+  if (lateral == 0.0) return path.velocity(t);
+  // The path's motion and the swing round its middle while the group turns.
+  constexpr double h = 1e-3;
+  const Eigen::Vector2d swing =
+      (positionAt(t + h) - path.position(t + h)) - (positionAt(t - h) - path.position(t - h));
+  return path.velocity(t) + swing / (2.0 * h);
+}
+
 std::vector<ActorState> World::actorsAt(double t) const {
   std::vector<ActorState> actors;
   actors.reserve(people.size() + carts.size());
@@ -42,10 +57,10 @@ std::vector<ActorState> World::actorsAt(double t) const {
     ActorState a;
     a.id = p.id;
     a.cls = "person";
-    const Eigen::Vector2d xy = p.path.position(t);
+    const Eigen::Vector2d xy = p.positionAt(t);
     a.cylinder = Cylinder{xy, p.radius, 0.0, p.height};
     a.box = a.cylinder.bounds();
-    a.velocity.head<2>() = p.path.velocity(t);
+    a.velocity.head<2>() = p.velocityAt(t);
     actors.push_back(a);
   }
   for (const Cart& c : carts) {

@@ -11,12 +11,25 @@
 
 namespace lvdot::sim {
 
+// One of the people walking side by side with a walker (WalkerSpec::companions).
+struct Companion {
+  double radius = 0.25;
+  double height = 1.7;
+};
+
 struct WalkerSpec {
   double radius = 0.25;
   double height = 1.7;
   bool pushes_cart = false;  // walks axis-parallel legs with a cart in front
   Eigen::Vector3d cart_size = Eigen::Vector3d(0.9, 0.6, 0.9);
+  // People walking abreast with this one, to its right in order, `abreast_gap` between
+  // bodies: the group keeps one path (its middle) and speed, and turns only standing.
+  std::vector<Companion> companions;
+  double abreast_gap = 0.5;  // m
 };
+
+// The offsets (m, to the left of the heading) of the walker and then its companions.
+std::vector<double> abreastOffsets(const WalkerSpec& spec);
 
 struct PlannerConfig {
   double horizon = 21.0;  // plan until this time, seconds

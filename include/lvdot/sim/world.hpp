@@ -40,6 +40,12 @@ struct Person {
   double radius = 0.25;
   double height = 1.7;
   Trajectory path;
+  // m to the left of the path's heading: people walking side by side share one path (the
+  // group's middle), each offset across it. 0: the person walks the path itself.
+  double lateral = 0.0;
+
+  Eigen::Vector2d positionAt(double t) const;
+  Eigen::Vector2d velocityAt(double t) const;
 };
 
 // A cart pushed in front of people[pusher], its long side along the pusher's heading.
@@ -85,7 +91,8 @@ struct World {
 Box3 cartBox(const Cart& cart, double pusher_radius, const Eigen::Vector2d& position,
              const Eigen::Vector2d& heading);
 
-// "office", "corridor", "crowd", "moving_robot".
+// "office", "corridor", "crowd", "moving_robot" (the four of the README's tables) and
+// "groups" (a crowd walking in pairs and triples side by side).
 const std::vector<std::string>& presetNames();
 // Builds a preset world; throws std::invalid_argument listing the valid names otherwise.
 World makeWorld(const std::string& scenario, std::uint64_t seed, double duration = 20.0);
