@@ -1,6 +1,8 @@
 // LiDAR detection on simulated 20,000-point Mid-360 scans (issue target: ≤ 2 ms).
 #include <benchmark/benchmark.h>
 
+#include <string>
+
 #include "lvdot/config.hpp"
 #include "lvdot/core/dbscan.hpp"
 #include "lvdot/lidar/lidar_detector.hpp"
@@ -13,20 +15,23 @@ struct ScanFixture {
   lvdot::Pose world_from_lidar;
 };
 
+// Scan 50 (5 s in) of a preset, seed 1.
+ScanFixture presetScan(const std::string& scenario) {
+  const lvdot::Config config;
+  lvdot::sim::SimOptions options;
+  options.depth.enabled = false;
+  options.color.enabled = false;
+  const lvdot::sim::Simulator sim(scenario, 1, config.rig.toRig(), options);
+  ScanFixture out;
+  out.scan = sim.lidarScan(50).scan;
+  out.scan.stamp = sim.stampOf(lvdot::sim::Simulator::kLidar, 50);
+  const double t = sim.timeOf(lvdot::sim::Simulator::kLidar, 50);
+  out.world_from_lidar = sim.world().robotPose(t) * config.rig.toRig().body_to_lidar;
+  return out;
+}
+
 const ScanFixture& officeScan() {
-  static const ScanFixture f = [] {
-    const lvdot::Config config;
-    lvdot::sim::SimOptions options;
-    options.depth.enabled = false;
-    options.color.enabled = false;
-    const lvdot::sim::Simulator sim("office", 1, config.rig.toRig(), options);
-    ScanFixture out;
-    out.scan = sim.lidarScan(50).scan;
-    out.scan.stamp = sim.stampOf(lvdot::sim::Simulator::kLidar, 50);
-    const double t = sim.timeOf(lvdot::sim::Simulator::kLidar, 50);
-    out.world_from_lidar = sim.world().robotPose(t) * config.rig.toRig().body_to_lidar;
-    return out;
-  }();
+  static const ScanFixture f = presetScan("office");
   return f;
 }
 
@@ -44,6 +49,24 @@ void BM_LidarDetection(benchmark::State& state) {
   state.counters["boxes"] = static_cast<double>(boxes);
 }
 BENCHMARK(BM_LidarDetection)->Unit(benchmark::kMillisecond);
+
+// The groups preset (people walking two and three abreast), with the group split off (0)
+// and on (1): what splitting the groups costs.
+void BM_LidarDetectionGroups(benchmark::State& state) {
+  static const ScanFixture f = presetScan("groups");
+  lvdot::Config config;
+  config.lidar.group_split.enabled = state.range(0) != 0;
+  const lvdot::LidarDetector detector(config.lidar, config.whole_box);
+  std::size_t boxes = 0;
+  for (auto _ : state) {
+    const auto out = detector.detect(f.scan, f.world_from_lidar);
+    boxes = out.detections.size();
+    benchmark::DoNotOptimize(boxes);
+  }
+  state.counters["points"] = static_cast<double>(f.scan.points.size());
+  state.counters["boxes"] = static_cast<double>(boxes);
+}
+BENCHMARK(BM_LidarDetectionGroups)->Arg(0)->Arg(1)->Unit(benchmark::kMillisecond);
 
 void BM_LidarFilter(benchmark::State& state) {
   const lvdot::Config config;

@@ -107,6 +107,7 @@ DepthDetections DepthDbscanDetector::detect(const DepthFrame& frame, const Pinho
       clusterLimits(config_.max_object_size, config_.min_object_height, config_.roof_height,
                     config_.structure_top_margin, config_.split);
   limits.walls = config_.walls;
+  limits.groups = config_.group_split;
   out.detections = clusterAndBox(out.cloud, world_from_camera.translation(), config_.dbscan, limits,
                                  box_config_, kFromDepth);
   return out;

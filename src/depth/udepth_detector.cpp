@@ -98,8 +98,8 @@ UDepthResult UDepthDetector::detect(const DepthFrame& frame, const PinholeCamera
   for (UDepthRegion& region : out.regions) tightenDepthSpan(region, counts, thresholds);
   if (config_.keep_map) out.umap = smoothed.clone();
 
-  const ClusterLimits limits{config_.max_object_size, config_.min_object_height, 1e9,
-                             config_.split};
+  ClusterLimits limits{config_.max_object_size, config_.min_object_height, 1e9, config_.split};
+  limits.groups = config_.group_split;
   const double max_extent = config_.max_object_size.head<2>().norm();  // any heading
   const double top_limit = config_.structure_top_margin >= 0.0
                                ? config_.roof_height - config_.structure_top_margin

@@ -31,8 +31,18 @@ std::vector<Detection> boxClusters(std::vector<Cloud> clusters, const Eigen::Vec
       parts.push_back(std::move(cluster));  // already person-sized: nothing to split
       continue;
     }
-    for (Cloud& part : splitTallFromLow(cluster, viewpoint, limits.split, box_config))
-      parts.push_back(std::move(part));
+    std::vector<Cloud> people = splitGroup(cluster, limits.groups, box_config);
+    if (people.empty()) people.push_back(std::move(cluster));
+    for (Cloud& person : people) {
+      // A person of a group may still push a cart or touch a table.
+      if (people.size() > 1 &&
+          boundingBox(person).size.head<2>().maxCoeff() <= box_config.person_max_width) {
+        parts.push_back(std::move(person));
+        continue;
+      }
+      for (Cloud& part : splitTallFromLow(person, viewpoint, limits.split, box_config))
+        parts.push_back(std::move(part));
+    }
   }
   std::vector<Detection> out;
   out.reserve(parts.size());

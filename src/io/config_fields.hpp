@@ -106,6 +106,24 @@ void visitWalls(WallStripConfig& c, V& v) {
 }
 
 template <class V>
+void visitGroupSplit(GroupSplitConfig& c, V& v) {
+  v.field("enabled", c.enabled, "split people walking side by side into persons");
+  v.field("min_top", c.min_top, "m above the floor a group's top reaches", kNonNegative);
+  v.field("band_depth", c.band_depth, "m, the top band: points this close below the top",
+          kPositive);
+  v.field("band_floor", c.band_floor, "m above the floor, and above this", kNonNegative);
+  v.field("max_people", c.max_people, "most persons one cluster is split into", Range{2, 16});
+  v.field("min_separation", c.min_separation, "m, persons' band centres at least this far apart",
+          kPositive);
+  v.field("min_dip", c.min_dip, "m, below neighbours' lower top the band may rise between them",
+          kNonNegative);
+  v.field("min_gap", c.min_gap, "m, empty stretch of the band above that between neighbours",
+          kPositive);
+  v.field("min_band_points", c.min_band_points, "top-band points each person keeps", Range{1, 1e6});
+  v.field("min_points", c.min_points, "points each part keeps, or no split", Range{1, 1e6});
+}
+
+template <class V>
 void visitLidar(LidarDetectorConfig& c, V& v) {
   v.field("min_range", c.min_range, "m, closer returns (the robot itself) are dropped",
           kNonNegative);
@@ -134,6 +152,7 @@ void visitLidar(LidarDetectorConfig& c, V& v) {
           "lower beam edge: flat clusters cut by it are kept (<= -90: off)", Range{-180.0, 90.0});
   v.section("split", [&] { visitSplit(c.split, v); });
   v.section("walls", [&] { visitWalls(c.walls, v); });
+  v.section("group_split", [&] { visitGroupSplit(c.group_split, v); });
   v.field("structure_top_margin", c.structure_top_margin,
           "m, clusters reaching this close to roof_height are structure (< 0: off)");
   v.field("seed", c.seed, "thinning seed (the scan stamp is mixed in)");
@@ -182,6 +201,7 @@ void visitDepth(DepthDetectorConfig& c, V& v) {
           "m, clusters reaching this close to roof_height are structure (< 0: off)");
   v.section("split", [&] { visitSplit(c.split, v); });
   v.section("walls", [&] { visitWalls(c.walls, v); });
+  v.section("group_split", [&] { visitGroupSplit(c.group_split, v); });
 }
 
 template <class V>
@@ -222,6 +242,7 @@ void visitUDepth(UDepthConfig& c, V& v) {
   v.field("max_object_size", c.max_object_size, "m, larger boxes are structure", kPositive);
   v.field("min_object_height", c.min_object_height, "m, flatter boxes are ignored", kNonNegative);
   v.section("split", [&] { visitSplit(c.split, v); });
+  v.section("group_split", [&] { visitGroupSplit(c.group_split, v); });
   v.field("keep_map", c.keep_map, "keep the U-map for debug pictures");
 }
 

@@ -62,6 +62,7 @@ std::vector<Detection> LidarDetector::cluster(const Cloud& cloud,
   if (config_.min_elevation_deg > -90.0) limits.cut_elevation_deg = config_.min_elevation_deg;
   limits.ground_height = config_.ground_height;
   limits.walls = config_.walls;
+  limits.groups = config_.group_split;
   limits.world_from_sensor = world_from_lidar.linear();
   return clusterAndBox(cloud, world_from_lidar.translation(), config_.dbscan, limits, box_config_,
                        kFromLidar);

@@ -33,6 +33,7 @@ struct DepthDetectorConfig {
   double structure_top_margin = 0.05;  // m, < 0 disables
   ClusterSplitConfig split;            // a person and the cart or table they touch, apart
   WallStripConfig walls;               // a person and the wall they walk along, apart
+  GroupSplitConfig group_split;        // people walking side by side, one by one
 };
 
 struct DepthDetections {

@@ -4,6 +4,7 @@
 #include <Eigen/Core>
 
 #include "lvdot/detection/cluster_split.hpp"
+#include "lvdot/detection/group_split.hpp"
 
 namespace lvdot {
 
@@ -75,6 +76,7 @@ struct UDepthConfig {
   Eigen::Vector3d max_object_size{3.0, 3.0, 2.0};  // m, visible box
   double min_object_height = 0.3;                  // m, visible box
   ClusterSplitConfig split;                        // a person and the cart they touch, apart
+  GroupSplitConfig group_split;                    // people walking side by side, one by one
 
   bool keep_map = false;  // return the smoothed U-map in the result (debug pictures)
 };

@@ -11,6 +11,7 @@
 #include "lvdot/core/types.hpp"
 #include "lvdot/detection/cluster_split.hpp"
 #include "lvdot/detection/wall_strip.hpp"
+#include "lvdot/detection/group_split.hpp"
 #include "lvdot/detection/whole_box.hpp"
 
 namespace lvdot {
@@ -25,6 +26,7 @@ struct ClusterLimits {
   // Clusters too large or reaching the roof band lose their walls and are clustered again
   // (clusterAndBox): a person walking along a wall is not dropped with it.
   WallStripConfig walls{false};
+  GroupSplitConfig groups{false};  // people side by side, split before the person/low split
   // The sensor's lower beam edge (elevation from the viewpoint, degrees; NaN: none). A
   // cluster flatter than min_height whose bottom lies on that edge, above the floor band,
   // was cut by the field of view — the top of a cart or a chair seen from close by — not

@@ -34,6 +34,7 @@ struct LidarDetectorConfig {
   double structure_top_margin = 0.05;  // m
   ClusterSplitConfig split;            // a person and the cart or table they touch, apart
   WallStripConfig walls;               // a person and the wall they walk along, apart
+  GroupSplitConfig group_split;        // people walking side by side, one by one
   std::uint64_t seed = 1;              // thinning seed; the scan stamp is mixed in per scan
   // A sweep takes ~0.1 s: yawing at 1 rad/s smears a point 10 m away by up to 1 m. With
   // per-point times, each point goes to the world with the body pose at its own time.
