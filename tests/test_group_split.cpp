@@ -152,6 +152,23 @@ TEST(GroupSplit, TableAndShelfAreNotPeople) {
   }
 }
 
+TEST(GroupSplit, WallStripSeenThroughAGapInACrowdIsNotTwoPeople) {
+  // A wall 6 m away seen between people: two strips with a 0.25 m occlusion gap, as wide
+  // as two people and as tall, but straight.
+  const Cloud wall = joined({boxSurface({6.0, -0.8, 0.3}, {6.0, -0.1, 1.8}, 0.04),
+                             boxSurface({6.0, 0.15, 0.3}, {6.0, 0.8, 1.8}, 0.04)});
+  EXPECT_TRUE(splitGroup(wall, GroupSplitConfig{}, WholeBoxConfig{}).empty());
+  GroupSplitConfig straight_ok;
+  straight_ok.min_thickness = 0.0;
+  EXPECT_EQ(splitGroup(wall, straight_ok, WholeBoxConfig{}).size(), 2u);  // the check is what holds
+  // Two people reaching the roof band's margin: structure, and not split into boxes either.
+  ClusterLimits limits;
+  limits.groups = GroupSplitConfig{};
+  limits.max_top = 1.75;
+  const Cloud group = joined({person({4.0, -0.5}, 1.7), person({4.0, 0.5}, 1.8)});
+  EXPECT_TRUE(boxClusters({group}, kSensor, limits, WholeBoxConfig{}, 0).empty());
+}
+
 TEST(GroupSplit, SameSplitWhateverThePointOrder) {
   const Cloud group =
       joined({person({5.0, -1.0}, 1.6), person({5.0, 0.0}, 1.85), person({5.0, 1.0}, 1.7)});

@@ -31,7 +31,10 @@ std::vector<Detection> boxClusters(std::vector<Cloud> clusters, const Eigen::Vec
       parts.push_back(std::move(cluster));  // already person-sized: nothing to split
       continue;
     }
-    std::vector<Cloud> people = splitGroup(cluster, limits.groups, box_config);
+    // A cluster reaching the roof band is structure whatever it joins (a wall seen between
+    // people): its parts are not split off.
+    std::vector<Cloud> people;
+    if (visible.max().z() < limits.max_top) people = splitGroup(cluster, limits.groups, box_config);
     if (people.empty()) people.push_back(std::move(cluster));
     for (Cloud& person : people) {
       // A person of a group may still push a cart or touch a table.

@@ -43,6 +43,22 @@ Eigen::Vector2d principalAxis(const std::vector<BandPoint>& band) {
   return {std::cos(angle), std::sin(angle)};
 }
 
+// RMS distance of the points from their main horizontal line: a body's visible half is an
+// arc, a wall seen through a gap in a crowd a straight strip.
+double thickness(const std::vector<BandPoint>& points) {
+  Eigen::Vector2d mean = Eigen::Vector2d::Zero();
+  for (const BandPoint& p : points) mean += p.xy;
+  mean /= static_cast<double>(points.size());
+  Eigen::Matrix2d cov = Eigen::Matrix2d::Zero();
+  for (const BandPoint& p : points) cov += (p.xy - mean) * (p.xy - mean).transpose();
+  cov /= static_cast<double>(points.size());
+  // The smaller eigenvalue of the 2x2 covariance.
+  const double half_trace = 0.5 * cov.trace();
+  const double det = cov(0, 0) * cov(1, 1) - cov(0, 1) * cov(1, 0);
+  const double minor = half_trace - std::sqrt(std::max(half_trace * half_trace - det, 0.0));
+  return std::sqrt(std::max(minor, 0.0));
+}
+
 // k-means of the band's x-y, started at the means of k equal runs of the points sorted
 // along the principal axis: no random numbers, the same centres for the same points.
 std::vector<Eigen::Vector2d> fitCentres(const std::vector<BandPoint>& band,
@@ -121,6 +137,12 @@ bool arePeople(const std::vector<BandPoint>& band, const std::vector<Eigen::Vect
   for (int c = 0; c < k; ++c) {
     if (counts[c] < config.min_band_points) return false;
     if ((hi[c] - lo[c]).maxCoeff() > person_width) return false;
+  }
+  if (config.min_thickness > 0.0) {
+    std::vector<std::vector<BandPoint>> parts(k);
+    for (const BandPoint& p : band) parts[nearest(centres, p.xy)].push_back(p);
+    for (const std::vector<BandPoint>& part : parts)
+      if (thickness(part) < config.min_thickness) return false;
   }
   for (int i = 0; i < k; ++i) {
     for (int j = i + 1; j < k; ++j) {

@@ -120,6 +120,8 @@ void visitGroupSplit(GroupSplitConfig& c, V& v) {
   v.field("min_gap", c.min_gap, "m, empty stretch of the band above that between neighbours",
           kPositive);
   v.field("min_band_points", c.min_band_points, "top-band points each person keeps", Range{1, 1e6});
+  v.field("min_thickness", c.min_thickness,
+          "m, RMS of a person's band points off their line (walls are straight)", kNonNegative);
   v.field("min_points", c.min_points, "points each part keeps, or no split", Range{1, 1e6});
 }
 

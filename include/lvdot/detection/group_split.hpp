@@ -25,7 +25,11 @@ struct GroupSplitConfig {
   double min_dip = 0.15;    // m, between neighbours' tops: the band's dip below the lower one …
   double min_gap = 0.15;    // m, … leaves an empty stretch this wide (or a gap between bodies)
   int min_band_points = 5;  // each person's top band keeps at least this many points
-  int min_points = 8;       // each part keeps at least this many points, or no split
+  // m, RMS of each person's band points off their main line: a body's visible half is an
+  // arc; a wall strip seen through gaps in a crowd (the gaps look like gaps between bodies)
+  // is straight. 0: no check.
+  double min_thickness = 0.03;
+  int min_points = 8;  // each part keeps at least this many points, or no split
 };
 
 // The cluster as one cloud per person, or nothing when it is not a group of people (then
