@@ -68,6 +68,33 @@ void BM_LidarDetectionGroups(benchmark::State& state) {
 }
 BENCHMARK(BM_LidarDetectionGroups)->Arg(0)->Arg(1)->Unit(benchmark::kMillisecond);
 
+// The boxing step alone on that scan's clusters (DBSCAN done once), group split off (0) and
+// on (1): the split's own cost, below the whole detector's noise.
+void BM_BoxClustersGroups(benchmark::State& state) {
+  static const ScanFixture f = presetScan("groups");
+  lvdot::Config config;
+  config.lidar.group_split.enabled = state.range(0) != 0;
+  const lvdot::LidarDetector detector(config.lidar, config.whole_box);
+  const lvdot::Cloud cloud = detector.filter(f.scan, f.world_from_lidar, nullptr);
+  lvdot::DbscanConfig dbscan = config.lidar.dbscan;
+  const Eigen::Vector3d viewpoint = f.world_from_lidar.translation();
+  dbscan.origin = viewpoint.cast<float>();
+  const std::vector<lvdot::Cloud> clusters =
+      lvdot::clustersFromLabels(cloud, lvdot::dbscan(cloud, dbscan));
+  lvdot::ClusterLimits limits = lvdot::clusterLimits(
+      config.lidar.max_object_size, config.lidar.min_object_height, config.lidar.roof_height,
+      config.lidar.structure_top_margin, config.lidar.split);
+  limits.groups = config.lidar.group_split;
+  std::size_t boxes = 0;
+  for (auto _ : state) {
+    boxes = lvdot::boxClusters(clusters, viewpoint, limits, config.whole_box, 0).size();
+    benchmark::DoNotOptimize(boxes);
+  }
+  state.counters["clusters"] = static_cast<double>(clusters.size());
+  state.counters["boxes"] = static_cast<double>(boxes);
+}
+BENCHMARK(BM_BoxClustersGroups)->Arg(0)->Arg(1)->Unit(benchmark::kMicrosecond);
+
 void BM_LidarFilter(benchmark::State& state) {
   const lvdot::Config config;
   const lvdot::LidarDetector detector(config.lidar, config.whole_box);
