@@ -8,6 +8,7 @@
 
 #include "lvdot/detection/box_clusters.hpp"
 #include "lvdot/detection/group_split.hpp"
+#include "lvdot/io/config_yaml.hpp"
 
 using namespace lvdot;
 
@@ -196,4 +197,22 @@ TEST(GroupSplit, DisabledOrTooFewPointsLeavesTheCluster) {
   // Two sparse people far away: 3 top-band points each, below min_band_points.
   const Cloud sparse = joined({person({12.0, -0.5}, 1.7, 0.5), person({12.0, 0.5}, 1.8, 0.5)});
   EXPECT_TRUE(splitGroup(sparse, GroupSplitConfig{}, WholeBoxConfig{}).empty());
+}
+
+TEST(GroupSplit, ConfigKeysPerDetectorAndTheirRanges) {
+  const Config c = parseConfig(
+      "lidar: {group_split: {enabled: false}}\n"
+      "depth: {group_split: {min_gap: 0.2}}\n"
+      "udepth: {group_split: {max_people: 3}}\n");
+  EXPECT_FALSE(c.lidar.group_split.enabled);
+  EXPECT_TRUE(c.depth.group_split.enabled);
+  EXPECT_DOUBLE_EQ(c.depth.group_split.min_gap, 0.2);
+  EXPECT_EQ(c.udepth.group_split.max_people, 3);
+  EXPECT_TRUE(Config{}.lidar.group_split.enabled);  // on by default
+  try {
+    parseConfig("lidar: {group_split: {max_people: 1}}\n", "test.yaml");
+    FAIL() << "max_people 1 accepted";
+  } catch (const ConfigError& e) {
+    EXPECT_EQ(e.key(), "lidar.group_split.max_people");
+  }
 }
