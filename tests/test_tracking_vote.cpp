@@ -162,8 +162,18 @@ TEST(TrackingDynamicVote, SameLabelsInTimeAt10And20And30Hz) {
 
 TEST(TrackingDynamicVote, CandidateNeedsSpeedAndDisplacement) {
   const DynamicConfig cfg;
-  EXPECT_TRUE(isCandidate(0.5, 0.6, 2, cfg));
-  EXPECT_FALSE(isCandidate(0.5, 0.4, 2, cfg));          // points not displaced
+  EXPECT_TRUE(isCandidate(1.0, 0.6, 2, cfg));
+  EXPECT_FALSE(isCandidate(1.0, 0.4, 2, cfg));  // points not displaced
+  // At 0.5 m/s a 0.5 m body moves half its width in reference_age_s 0.5 s: half of its
+  // points can be displaced, and half of the majority is asked.
+  EXPECT_DOUBLE_EQ(expectedDisplaced(0.5, cfg), 0.5);
+  EXPECT_DOUBLE_EQ(expectedDisplaced(3.0, cfg), 1.0);
+  EXPECT_TRUE(isCandidate(0.5, 0.3, 2, cfg));
+  EXPECT_FALSE(isCandidate(0.5, 0.2, 2, cfg));
+  DynamicConfig fixed = cfg;
+  fixed.body_width = 0.0;  // the fixed majority at every speed
+  EXPECT_FALSE(isCandidate(0.5, 0.4, 2, fixed));
+  EXPECT_TRUE(isCandidate(0.5, 0.6, 2, fixed));
   EXPECT_FALSE(isCandidate(0.15, 0.9, 2, cfg));         // too slow
   EXPECT_FALSE(isCandidate(0.5, 0.9, 1, cfg));          // no velocity observation yet
   EXPECT_TRUE(isCandidate(0.5, std::nullopt, 2, cfg));  // no cloud: speed alone

@@ -85,6 +85,9 @@ void visitDynamic(DynamicConfig& c, V& v) {
           "m, a point farther than this from the earlier scene is displaced", kPositive);
   v.field("displaced_ratio", c.displaced_ratio, "fraction of displaced points a candidate needs",
           kUnit);
+  v.field("body_width", c.body_width,
+          "m; below body_width / reference_age_s the displaced fraction asked falls with speed "
+          "(<= 0: displaced_ratio at every speed)");
   v.field("reference_age_s", c.reference_age_s,
           "s, compare with the newest scene at least this old", kNonNegative);
   v.field("reference_span_s", c.reference_span_s,

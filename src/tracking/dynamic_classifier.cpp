@@ -32,11 +32,16 @@ int framesNeeded(double fraction, double window_s, double period) {
   return std::max(1, static_cast<int>(std::ceil(frames - 0.25)));
 }
 
+double expectedDisplaced(double speed, const DynamicConfig& config) {
+  if (!(config.body_width > 0.0)) return 1.0;
+  return std::min(1.0, speed * config.reference_age_s / config.body_width);
+}
+
 bool isCandidate(double speed, std::optional<double> displaced, int hits,
                  const DynamicConfig& config) {
   if (hits < config.min_hits || !std::isfinite(speed)) return false;
   if (speed <= config.velocity_threshold) return false;
-  return !displaced || *displaced >= config.displaced_ratio;
+  return !displaced || *displaced >= config.displaced_ratio * expectedDisplaced(speed, config);
 }
 
 void vote(DynamicState& state, double stamp, double period, bool candidate, bool person_match,

@@ -27,6 +27,15 @@ struct DynamicConfig {
   // overlaps its own earlier body: at 1 m/s over 0.5 s only ~60-70% of its points are
   // displaced, so 0.8 would miss ordinary walkers. A majority is asked.
   double displaced_ratio = 0.5;
+  // ... of what the speed lets move: a body `body_width` wide that moved d = speed ×
+  // reference_age_s leaves its earlier place with about min(1, d / body_width) of its
+  // points. A walker at 0.55 m/s moves 0.28 m in 0.5 s, half a body: half their points
+  // still lie where their body was, and a fixed majority kept such slow walkers static
+  // for seconds. The fraction asked is displaced_ratio times that (LiDAR-only F1@0.5 on
+  // seeds 1-3 0.821 -> 0.833, fused 0.859 -> 0.861). Static things whose box jitters
+  // into a speed have almost no displaced points and stay out. <= 0: displaced_ratio
+  // whatever the speed.
+  double body_width = 0.5;  // m, whole_box's person diameter
   // Compare with the newest scene cloud at least this old (5 frames at 10 Hz): a walker at
   // 1 m/s has moved 0.5 m, a body width, whatever the rate.
   double reference_age_s = 0.5;
@@ -115,6 +124,10 @@ struct DynamicState {
   bool person = false;   // labelled a person by the 2D check, until person_until
   bool dynamic = false;  // moving, or a person (person_is_dynamic)
 };
+
+// The fraction of a body's points a move at `speed` displaces (body_width above); 1 when
+// body_width is off.
+double expectedDisplaced(double speed, const DynamicConfig& config);
 
 // Is the track a candidate this frame? `displaced` is the displaced fraction of its points,
 // or nullopt when the displacement check is unavailable (then speed alone decides).
