@@ -67,6 +67,8 @@ TEST(Config, RejectsFrameCountKeysNamingTheirReplacement) {
   } cases[] = {
       {"tracker: {max_missed: 8}", "tracker.max_missed", "tracker.max_coast_seconds",
        "tracker: {max_coast_seconds: 0.85}"},
+      {"association: {gate_per_missed: 0.1}", "association.gate_per_missed",
+       "association.gate_per_second", "association: {gate_per_second: 1.0}"},
       {"tracker: {coast_output_frames: 2}", "tracker.coast_output_frames", "tracker.coast_output_s",
        "tracker: {coast_output_s: 0.2}"},
       {"kalman: {velocity_frames: 10}", "kalman.velocity_frames", "kalman.velocity_window_s",

@@ -207,8 +207,9 @@ TEST(TrackingAssociation, GatesHandComputed) {
   const AssociationConfig cfg;
   EXPECT_DOUBLE_EQ(centerGate(cfg, 0.0, 0.1, 0), 0.5);
   EXPECT_DOUBLE_EQ(centerGate(cfg, 2.0, 0.1, 0), 0.5 + 0.5 * 2.0 * 0.1);
-  EXPECT_DOUBLE_EQ(centerGate(cfg, 0.0, 0.1, 3), 0.8);
-  EXPECT_DOUBLE_EQ(centerGate(cfg, 0.0, 0.1, 100), 1.5);  // capped
+  EXPECT_DOUBLE_EQ(centerGate(cfg, 0.0, 0.1, 0.3), 0.8);   // 0.3 s unseen: 3 frames at 10 Hz
+  EXPECT_DOUBLE_EQ(centerGate(cfg, 0.0, 0.05, 0.3), 0.8);  // ... 6 at 20 Hz, the same gate
+  EXPECT_DOUBLE_EQ(centerGate(cfg, 0.0, 0.1, 10.0), 1.5);  // capped
   const TrackCandidate t{person({0, 0, 0.85}), 0.0, 0};
   EXPECT_TRUE(insideGates(cfg, t, person({0.49, 0, 0.85}), 0.1));
   EXPECT_FALSE(insideGates(cfg, t, person({0.51, 0, 0.85}), 0.1));

@@ -43,8 +43,8 @@ void visitAssociation(AssociationConfig& c, V& v) {
   v.field("gate_center", c.gate_center, "m, predicted centre to detection centre", kPositive);
   v.field("gate_speed_gain", c.gate_speed_gain, "the centre gate grows by this x speed x dt",
           kNonNegative);
-  v.field("gate_per_missed", c.gate_per_missed, "m added to the centre gate per missed frame",
-          kNonNegative);
+  v.field("gate_per_second", c.gate_per_second,
+          "m added to the centre gate per second the track went unseen", kNonNegative);
   v.field("gate_center_max", c.gate_center_max, "m, cap of the centre gate", kPositive);
   v.field("gate_size", c.gate_size, "m, per-axis size difference", kPositive);
   v.field("gate_planar", c.gate_planar, "centre distance in x, y only");

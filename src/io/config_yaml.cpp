@@ -59,6 +59,7 @@ std::vector<double> readList(const YAML::Node& n, const std::string& key, std::s
 std::string movedHint(const std::string& key) {
   static const std::pair<const char*, const char*> kReplaced[] = {
       {"tracker.max_missed", "tracker.max_coast_seconds"},
+      {"association.gate_per_missed", "association.gate_per_second"},
       {"tracker.coast_output_frames", "tracker.coast_output_s"},
       {"kalman.velocity_frames", "kalman.velocity_window_s"},
       {"dynamic.frame_skip", "dynamic.reference_age_s"},

@@ -8,11 +8,12 @@
 
 namespace lvdot {
 
-double centerGate(const AssociationConfig& config, double speed, double dt, int missed) {
+double centerGate(const AssociationConfig& config, double speed, double dt, double unseen_before) {
   const double s = std::isfinite(speed) ? std::abs(speed) : 0.0;
   const double t = std::isfinite(dt) ? std::max(dt, 0.0) : 0.0;
-  const double gate = config.gate_center + config.gate_speed_gain * s * t +
-                      config.gate_per_missed * std::max(missed, 0);
+  const double u = std::isfinite(unseen_before) ? std::max(unseen_before, 0.0) : 0.0;
+  const double gate =
+      config.gate_center + config.gate_speed_gain * s * t + config.gate_per_second * u;
   return std::min(gate, config.gate_center_max);
 }
 
@@ -20,7 +21,8 @@ bool insideGates(const AssociationConfig& config, const TrackCandidate& track,
                  const FeatureInput& detection, double dt) {
   Eigen::Vector3d d = detection.center - track.expected.center;
   if (config.gate_planar) d.z() = 0.0;
-  const double gate = centerGate(config, track.speed, dt, track.missed);
+  // The time unseen before this frame: matched on the previous frame, none.
+  const double gate = centerGate(config, track.speed, dt, track.unseen_seconds - dt);
   if (!(d.norm() <= gate)) return false;  // also rejects NaN
   const double size_diff = (detection.size - track.expected.size).cwiseAbs().maxCoeff();
   return size_diff <= config.gate_size;

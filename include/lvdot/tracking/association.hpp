@@ -13,7 +13,9 @@ namespace lvdot {
 struct AssociationConfig {
   double gate_center = 0.5;      // m, max distance predicted centre <-> detection centre
   double gate_speed_gain = 0.5;  // the centre gate grows by this × speed × Δt
-  double gate_per_missed = 0.1;  // m added to the centre gate per missed frame
+  // m added to the centre gate per second the track went unseen before this frame (a
+  // missed frame at 10 Hz: 0.1 m; a count of frames would grow twice as fast at 20 Hz)
+  double gate_per_second = 1.0;
   double gate_center_max = 1.5;  // m, the centre gate never exceeds this
   double gate_size = 0.5;        // m, max per-axis difference of smoothed and detected sizes
   bool gate_planar = true;       // centre distance in x, y only (box heights jitter)
@@ -38,16 +40,16 @@ struct AssociationConfig {
 
 // What the association needs to know of a track.
 struct TrackCandidate {
-  FeatureInput expected;  // predicted centre, smoothed size, last len and std
-  double speed = 0.0;     // m/s
-  int missed = 0;
+  FeatureInput expected;        // predicted centre, smoothed size, last len and std
+  double speed = 0.0;           // m/s
   double unseen_seconds = 0.0;  // since the track's last match
 };
 
 constexpr double kForbidden = 1e9;
 
-// Centre gate of a track: grows with its speed·Δt and its missed frames, capped.
-double centerGate(const AssociationConfig& config, double speed, double dt, int missed);
+// Centre gate of a track: grows with its speed·Δt and the seconds it went unseen before
+// this frame's step Δt, capped.
+double centerGate(const AssociationConfig& config, double speed, double dt, double unseen_before);
 // Gate and cost of a box without points (see AssociationConfig::box_gate); kForbidden
 // outside the gates.
 double boxCost(const AssociationConfig& config, const TrackCandidate& track,

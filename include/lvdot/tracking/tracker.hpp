@@ -22,7 +22,9 @@ struct TrackerConfig {
   // Seconds a track coasts on prediction after its last match before it dies (8 frames at
   // 10 Hz; the half frame keeps float stamps off the boundary).
   double max_coast_seconds = 0.85;
-  int size_window = 10;  // output size = per-axis median of the last this many sizes (<= 64)
+  // Output size = per-axis median of the last this many detected sizes (<= 64): a count of
+  // samples for a robust statistic, not a time window (doubling it at 20 Hz: +0.003 F1).
+  int size_window = 10;
   // Coasting tracks are reported (a planner must not forget a person hidden for a moment),
   // but only once they have been detected coast_min_hits times, so that one-frame clutter
   // does not linger in the output while it coasts.
@@ -72,7 +74,7 @@ struct TrackerConfig {
 
 // What the association needs to know of a track at `stamp`.
 inline TrackCandidate candidateOf(const Track& t, double stamp) {
-  return TrackCandidate{t.expected(), t.velocity().norm(), t.missed(), stamp - t.lastHit()};
+  return TrackCandidate{t.expected(), t.velocity().norm(), stamp - t.lastHit()};
 }
 
 class Tracker {
