@@ -137,6 +137,8 @@ void visitLidar(LidarDetectorConfig& c, V& v) {
   v.field("max_points", c.max_points, "N_max: the voxel filter caps the cloud at this size",
           Range{1, 1e7});
   v.field("voxel_size", c.voxel_size, "m, starting voxel of that cap", kPositive);
+  v.field("reference_density", c.reference_density,
+          "1/sr, returns a steradian DBSCAN's counts were tuned on (sparser: scaled; <= 0: off)");
   v.field("integration_s", c.integration_s,
           "s of scans clustered together (a 20 Hz scan with the one before; <= 0: one scan)");
   v.section("dbscan", [&] {

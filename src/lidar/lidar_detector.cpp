@@ -1,6 +1,8 @@
 #include "lvdot/lidar/lidar_detector.hpp"
 
+#include <algorithm>
 #include <bit>
+#include <cmath>
 #include <cstring>
 
 #include "lvdot/core/voxel_filter.hpp"
@@ -45,17 +47,31 @@ LidarDetections LidarDetector::detect(const LidarScan& scan, const Pose& world_f
   return out;
 }
 
-LidarDetections LidarDetector::detectPoints(const Cloud& world_points,
-                                            const Pose& world_from_lidar) const {
+double densityScale(std::size_t returns, double solid_angle_sr, double reference_density,
+                    double min_scale) {
+  if (!(reference_density > 0.0) || !(solid_angle_sr > 0.0) || returns == 0) return 1.0;
+  const double density = static_cast<double>(returns) / solid_angle_sr;
+  return std::clamp(density / reference_density, min_scale, 1.0);
+}
+
+DbscanConfig scaledDbscan(DbscanConfig dbscan, double scale) {
+  if (scale >= 1.0) return dbscan;
+  dbscan.min_points = std::max(1, static_cast<int>(std::lround(dbscan.min_points * scale)));
+  dbscan.min_points_far = std::max(2, static_cast<int>(std::lround(dbscan.min_points_far * scale)));
+  return dbscan;
+}
+
+LidarDetections LidarDetector::detectPoints(const Cloud& world_points, const Pose& world_from_lidar,
+                                            double density_scale) const {
   LidarDetections out;
   out.cloud =
       capPoints(world_points, config_.voxel_size, static_cast<std::size_t>(config_.max_points));
-  out.detections = cluster(out.cloud, world_from_lidar);
+  out.detections = cluster(out.cloud, world_from_lidar, density_scale);
   return out;
 }
 
-std::vector<Detection> LidarDetector::cluster(const Cloud& cloud,
-                                              const Pose& world_from_lidar) const {
+std::vector<Detection> LidarDetector::cluster(const Cloud& cloud, const Pose& world_from_lidar,
+                                              double density_scale) const {
   ClusterLimits limits =
       clusterLimits(config_.max_object_size, config_.min_object_height, config_.roof_height,
                     config_.structure_top_margin, config_.split);
@@ -64,7 +80,8 @@ std::vector<Detection> LidarDetector::cluster(const Cloud& cloud,
   limits.walls = config_.walls;
   limits.groups = config_.group_split;
   limits.world_from_sensor = world_from_lidar.linear();
-  return clusterAndBox(cloud, world_from_lidar.translation(), config_.dbscan, limits, box_config_,
+  return clusterAndBox(cloud, world_from_lidar.translation(),
+                       scaledDbscan(config_.dbscan, density_scale), limits, box_config_,
                        kFromLidar);
 }
 

@@ -3,6 +3,7 @@
 // (detected in its color image when none were given) as a camera view for fusion. They
 // run side by side (pipeline.cpp): each writes only its own part of `Detected`.
 #include <algorithm>
+#include <cmath>
 
 #include "lvdot/pipeline/pipeline.hpp"
 
@@ -43,10 +44,18 @@ void Pipeline::detectLidar(const SyncFrame& frame, Detected& out, StageTimings& 
 LidarDetections Pipeline::detectScan(const LidarScan& scan, const Pose& world_from_lidar) {
   if (!(config_.lidar.integration_s > 0.0)) return lidar_.detect(scan, world_from_lidar);
   std::size_t non_finite = 0;
-  const Cloud& points =
-      lidar_window_.add(scan.stamp, lidar_.preprocess(scan, world_from_lidar, &non_finite),
-                        config_.lidar.integration_s);
-  LidarDetections det = lidar_.detectPoints(points, world_from_lidar);
+  Cloud kept = lidar_.preprocess(scan, world_from_lidar, &non_finite);
+  const Cloud& points = lidar_window_.add(scan.stamp, std::move(kept), config_.lidar.integration_s,
+                                          scan.points.size() - non_finite);
+  // The band of the rig's LiDAR (fusion.lidar_coverage), full circle in azimuth.
+  const LidarCoverage& band = config_.fusion.lidar_coverage;
+  const double deg = M_PI / 180.0;
+  const double solid_angle =
+      2.0 * M_PI *
+      (std::sin(band.max_elevation_deg * deg) - std::sin(band.min_elevation_deg * deg));
+  const double scale =
+      densityScale(lidar_window_.returns(), solid_angle, config_.lidar.reference_density);
+  LidarDetections det = lidar_.detectPoints(points, world_from_lidar, scale);
   det.non_finite = non_finite;
   return det;
 }

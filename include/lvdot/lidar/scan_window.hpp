@@ -18,7 +18,10 @@ class ScanWindow {
   // window: a scan `age` seconds older counts while age < integration_s − 0.45 of the scan
   // period, so that at 10 Hz a 0.1 s window holds one scan whatever the stamps' jitter, at
   // 20 Hz two, at 30 Hz three. integration_s <= 0: the scan alone.
-  const Cloud& add(double stamp, Cloud points, double integration_s);
+  // `returns`: the scan's finite returns before any filter (its density, returns()).
+  const Cloud& add(double stamp, Cloud points, double integration_s, std::size_t returns = 0);
+  // The finite returns of the scans in the window: what the sensor measured in it.
+  std::size_t returns() const;
   void clear() {
     scans_.clear();
     merged_.clear();
@@ -29,6 +32,7 @@ class ScanWindow {
   struct Scan {
     double stamp;
     Cloud points;
+    std::size_t returns;
   };
   std::deque<Scan> scans_;  // newest last
   Cloud merged_;
