@@ -35,10 +35,9 @@ const ScanFixture& officeScan() {
   return f;
 }
 
-void BM_LidarDetection(benchmark::State& state) {
-  const lvdot::Config config;
+// The detector on one scan, with its size and box count as counters.
+void runDetection(benchmark::State& state, const lvdot::Config& config, const ScanFixture& f) {
   const lvdot::LidarDetector detector(config.lidar, config.whole_box);
-  const ScanFixture& f = officeScan();
   std::size_t boxes = 0;
   for (auto _ : state) {
     const auto out = detector.detect(f.scan, f.world_from_lidar);
@@ -48,6 +47,10 @@ void BM_LidarDetection(benchmark::State& state) {
   state.counters["points"] = static_cast<double>(f.scan.points.size());
   state.counters["boxes"] = static_cast<double>(boxes);
 }
+
+void BM_LidarDetection(benchmark::State& state) {
+  runDetection(state, lvdot::Config{}, officeScan());
+}
 BENCHMARK(BM_LidarDetection)->Unit(benchmark::kMillisecond);
 
 // The groups preset (people walking two and three abreast), with the group split off (0)
@@ -56,15 +59,7 @@ void BM_LidarDetectionGroups(benchmark::State& state) {
   static const ScanFixture f = presetScan("groups");
   lvdot::Config config;
   config.lidar.group_split.enabled = state.range(0) != 0;
-  const lvdot::LidarDetector detector(config.lidar, config.whole_box);
-  std::size_t boxes = 0;
-  for (auto _ : state) {
-    const auto out = detector.detect(f.scan, f.world_from_lidar);
-    boxes = out.detections.size();
-    benchmark::DoNotOptimize(boxes);
-  }
-  state.counters["points"] = static_cast<double>(f.scan.points.size());
-  state.counters["boxes"] = static_cast<double>(boxes);
+  runDetection(state, config, f);
 }
 BENCHMARK(BM_LidarDetectionGroups)->Arg(0)->Arg(1)->Unit(benchmark::kMillisecond);
 

@@ -10,8 +10,8 @@
 #include "lvdot/core/dbscan.hpp"
 #include "lvdot/core/types.hpp"
 #include "lvdot/detection/cluster_split.hpp"
-#include "lvdot/detection/wall_strip.hpp"
 #include "lvdot/detection/group_split.hpp"
+#include "lvdot/detection/wall_strip.hpp"
 #include "lvdot/detection/whole_box.hpp"
 
 namespace lvdot {
