@@ -23,4 +23,9 @@ bool LidarCoverage::covers(const Box3& box) const {
   return seen >= std::min(min_visible_height, box.size.z());
 }
 
+double LidarCoverage::solidAngle() const {
+  const double deg = M_PI / 180.0;
+  return 2.0 * M_PI * (std::sin(max_elevation_deg * deg) - std::sin(min_elevation_deg * deg));
+}
+
 }  // namespace lvdot

@@ -20,23 +20,25 @@ std::uint64_t scanSeed(std::uint64_t seed, double stamp) {
 
 }  // namespace
 
-Cloud LidarDetector::preprocess(const LidarScan& scan, const Pose& world_from_lidar,
-                                std::size_t* non_finite) const {
+void LidarDetector::preprocessInto(const LidarScan& scan, const Pose& world_from_lidar, Cloud& out,
+                                   std::size_t* non_finite) const {
   const ScanFilterConfig filter{config_.min_range, config_.max_range, config_.ground_height,
                                 config_.roof_height, config_.sigma_dist};
   Rng rng(scanSeed(config_.seed, scan.stamp));
+  preprocessScan(scan.points, world_from_lidar, filter, rng, out, non_finite);
+}
+
+Cloud LidarDetector::preprocess(const LidarScan& scan, const Pose& world_from_lidar,
+                                std::size_t* non_finite) const {
   Cloud kept;
-  preprocessScan(scan.points, world_from_lidar, filter, rng, kept, non_finite);
+  preprocessInto(scan, world_from_lidar, kept, non_finite);
   return kept;
 }
 
 Cloud LidarDetector::filter(const LidarScan& scan, const Pose& world_from_lidar,
                             std::size_t* non_finite) const {
-  const ScanFilterConfig filter{config_.min_range, config_.max_range, config_.ground_height,
-                                config_.roof_height, config_.sigma_dist};
-  Rng rng(scanSeed(config_.seed, scan.stamp));
   thread_local Cloud kept;  // scratch reused between scans (see voxelDownsample)
-  preprocessScan(scan.points, world_from_lidar, filter, rng, kept, non_finite);
+  preprocessInto(scan, world_from_lidar, kept, non_finite);
   return capPoints(kept, config_.voxel_size, static_cast<std::size_t>(config_.max_points));
 }
 

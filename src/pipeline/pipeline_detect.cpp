@@ -3,7 +3,6 @@
 // (detected in its color image when none were given) as a camera view for fusion. They
 // run side by side (pipeline.cpp): each writes only its own part of `Detected`.
 #include <algorithm>
-#include <cmath>
 
 #include "lvdot/pipeline/pipeline.hpp"
 
@@ -47,14 +46,10 @@ LidarDetections Pipeline::detectScan(const LidarScan& scan, const Pose& world_fr
   Cloud kept = lidar_.preprocess(scan, world_from_lidar, &non_finite);
   const Cloud& points = lidar_window_.add(scan.stamp, std::move(kept), config_.lidar.integration_s,
                                           scan.points.size() - non_finite);
-  // The band of the rig's LiDAR (fusion.lidar_coverage), full circle in azimuth.
-  const LidarCoverage& band = config_.fusion.lidar_coverage;
-  const double deg = M_PI / 180.0;
-  const double solid_angle =
-      2.0 * M_PI *
-      (std::sin(band.max_elevation_deg * deg) - std::sin(band.min_elevation_deg * deg));
+  // Over the band of the rig's LiDAR (fusion.lidar_coverage).
   const double scale =
-      densityScale(lidar_window_.returns(), solid_angle, config_.lidar.reference_density);
+      densityScale(lidar_window_.returns(), config_.fusion.lidar_coverage.solidAngle(),
+                   config_.lidar.reference_density);
   LidarDetections det = lidar_.detectPoints(points, world_from_lidar, scale);
   det.non_finite = non_finite;
   return det;

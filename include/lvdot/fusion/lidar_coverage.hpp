@@ -22,6 +22,8 @@ struct LidarCoverage {
   double min_visible_height = 0.3;  // m
 
   bool covers(const Box3& box) const;
+  // The band's solid angle, full circle in azimuth (sr): 5.72 for the Mid-360's.
+  double solidAngle() const;
 };
 
 }  // namespace lvdot

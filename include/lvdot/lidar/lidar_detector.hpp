@@ -89,6 +89,9 @@ class LidarDetector {
                                double density_scale = 1.0) const;
 
  private:
+  // Range, world, height band and thinning of the scan into `out` (cleared first).
+  void preprocessInto(const LidarScan& scan, const Pose& world_from_lidar, Cloud& out,
+                      std::size_t* non_finite) const;
   std::vector<Detection> cluster(const Cloud& cloud, const Pose& world_from_lidar,
                                  double density_scale = 1.0) const;
 
