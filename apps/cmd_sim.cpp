@@ -78,7 +78,7 @@ int runSim(const SimCommandOptions& o) {
   SensorRig rig = config.rig.toRig();
   // About the LiDAR's own y axis: the bag's tf_static reports the pitched mount.
   if (o.lidar_pitch_deg != 0.0)
-    rig.body_to_lidar.rotate(
+    rig.body_from_lidar.rotate(
         Eigen::AngleAxisd(o.lidar_pitch_deg * std::numbers::pi / 180.0, Eigen::Vector3d::UnitY()));
   sim::Simulator simulator(o.scenario, o.seed, rig, options);
   std::filesystem::create_directories(o.out);

@@ -26,7 +26,7 @@ class VideoSink : public ResultSink {
         static_cast<std::size_t>(options_.shots.camera) < rig.cameras.size()) {
       const CameraRig& cam = rig.cameras[static_cast<std::size_t>(options_.shots.camera)];
       camera_ = options_.shots.color ? cam.color : cam.depth;
-      body_from_camera_ = options_.shots.color ? cam.body_to_color : cam.body_to_depth;
+      body_from_camera_ = options_.shots.color ? cam.body_from_color : cam.body_from_depth;
     }
     size_ = videoFrameSize(options_.frame, camera_);
     // Opened once now, so a path that cannot be written stops the run before it starts.

@@ -43,7 +43,7 @@ FusionInput makeInput(int n) {
   Pose world_from_camera = Pose::Identity();
   world_from_camera.linear() = bodyToOpticalRotation();
   world_from_camera.translation() = Eigen::Vector3d(0.1, 0, 0.5);
-  view.world_to_camera = world_from_camera.inverse();
+  view.camera_from_world = world_from_camera.inverse();
   for (int i = 0; i < n; ++i) {
     const Eigen::Vector3d c(2.0 + 1.0 * (i / 5), -2.0 + 1.0 * (i % 5), 0.0);
     in.lidar.push_back(detectionOf(personPoints(c, rng), kFromLidar));
@@ -52,7 +52,7 @@ FusionInput makeInput(int n) {
       const Eigen::Vector3d shift(dx, rng.normal(0, 0.05), 0.0);
       in.visual.push_back(detectionOf(personPoints(c + shift, rng), kFromDepth));
     }
-    if (auto rect = view.camera.projectBox(in.lidar.back().box, view.world_to_camera))
+    if (auto rect = view.camera.projectBox(in.lidar.back().box, view.camera_from_world))
       view.boxes.push_back(Detection2D{*rect, 0.8, "person"});
   }
   for (int k = 0; k < n / 5; ++k)  // unconfirmed visual boxes

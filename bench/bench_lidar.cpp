@@ -26,7 +26,7 @@ ScanFixture presetScan(const std::string& scenario) {
   out.scan = sim.lidarScan(50).scan;
   out.scan.stamp = sim.stampOf(lvdot::sim::Simulator::kLidar, 50);
   const double t = sim.timeOf(lvdot::sim::Simulator::kLidar, 50);
-  out.world_from_lidar = sim.world().robotPose(t) * config.rig.toRig().body_to_lidar;
+  out.world_from_lidar = sim.world().robotPose(t) * config.rig.toRig().body_from_lidar;
   return out;
 }
 

@@ -27,7 +27,7 @@ const DepthFixture& officeFrames() {
       out.frames.push_back(sim.depthFrame(k).frame);
       const double t = sim.timeOf(lvdot::sim::Simulator::kDepth, k);
       out.poses.push_back(sim.world().robotPose(t) *
-                          config.rig.toRig().cameras.front().body_to_depth);
+                          config.rig.toRig().cameras.front().body_from_depth);
     }
     return out;
   }();

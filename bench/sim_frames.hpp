@@ -23,7 +23,7 @@ inline DepthFixture officeDepthFrame(int k) {
   out.frame.stamp = sim.stampOf(sim::Simulator::kDepth, k);
   out.camera = rig.cameras.front().depth;
   out.world_from_camera = sim.world().robotPose(sim.timeOf(sim::Simulator::kDepth, k)) *
-                          rig.cameras.front().body_to_depth;
+                          rig.cameras.front().body_from_depth;
   return out;
 }
 

@@ -9,12 +9,12 @@ rig:
       depth_info_topic: /front/depth/camera_info
       color_topic: /front/color/image_raw
       color_info_topic: /front/color/camera_info
-      body_to_depth: [0, 0, 1, 0.1,  -1, 0, 0, 0,  0, -1, 0, 0,  0, 0, 0, 1]
-      body_to_color: [0, 0, 1, 0.1,  -1, 0, 0, 0,  0, -1, 0, 0,  0, 0, 0, 1]
+      body_from_depth: [0, 0, 1, 0.1,  -1, 0, 0, 0,  0, -1, 0, 0,  0, 0, 0, 1]
+      body_from_color: [0, 0, 1, 0.1,  -1, 0, 0, 0,  0, -1, 0, 0,  0, 0, 0, 1]
     - name: rear
       depth_topic: /rear/depth/image_rect_raw
       depth_info_topic: /rear/depth/camera_info
       color_topic: /rear/color/image_raw
       color_info_topic: /rear/color/camera_info
-      body_to_depth: [0, 0, -1, -0.1,  1, 0, 0, 0,  0, -1, 0, 0,  0, 0, 0, 1]
-      body_to_color: [0, 0, -1, -0.1,  1, 0, 0, 0,  0, -1, 0, 0,  0, 0, 0, 1]
+      body_from_depth: [0, 0, -1, -0.1,  1, 0, 0, 0,  0, -1, 0, 0,  0, 0, 0, 1]
+      body_from_color: [0, 0, -1, -0.1,  1, 0, 0, 0,  0, -1, 0, 0,  0, 0, 0, 1]

@@ -25,11 +25,11 @@ TEST(Config, DumpRoundTrips) {
   Config c;
   c.lidar.dbscan.radius = 0.37;
   c.topics.odom = "/my/odom";
-  c.rig.body_to_lidar(0, 3) = 0.25;
+  c.rig.body_from_lidar(0, 3) = 0.25;
   const Config back = parseConfig(dumpConfig(c));
   EXPECT_DOUBLE_EQ(back.lidar.dbscan.radius, 0.37);
   EXPECT_EQ(back.topics.odom, "/my/odom");
-  EXPECT_DOUBLE_EQ(back.rig.body_to_lidar(0, 3), 0.25);
+  EXPECT_DOUBLE_EQ(back.rig.body_from_lidar(0, 3), 0.25);
   EXPECT_EQ(dumpConfig(back), dumpConfig(c));
 }
 
@@ -106,18 +106,34 @@ TEST(Config, RejectsFrameCountKeysNamingTheirReplacement) {
   EXPECT_NE(errorOf("dynamic: {rise_fraction: 1.5}").find("out of range"), std::string::npos);
 }
 
+// The mounts are named a_from_b now; the old a_to_b keys are rejected naming the new one,
+// which loads the same matrix.
+TEST(Config, RejectsOldMountNamesNamingTheNewOne) {
+  const std::string eye = "[1, 0, 0, 0, 0, 1, 0, 0, 0, 0, 1, 0.3, 0, 0, 0, 1]";
+  const std::string lidar = errorOf("rig: {body_to_lidar: " + eye + "}");
+  EXPECT_EQ(lidar.substr(0, 17), "rig.body_to_lidar") << lidar;
+  EXPECT_NE(lidar.find("renamed body_from_lidar"), std::string::npos) << lidar;
+  const std::string depth =
+      errorOf("rig:\n  cameras:\n    - {name: front, body_to_depth: " + eye + "}\n");
+  EXPECT_NE(depth.find("body_to_depth"), std::string::npos) << depth;
+  EXPECT_NE(depth.find("renamed body_from_depth"), std::string::npos) << depth;
+  const Config c = parseConfig("rig: {body_from_lidar: " + eye + "}");
+  EXPECT_DOUBLE_EQ(c.rig.body_from_lidar(2, 3), 0.3);
+}
+
 TEST(Config, RejectsInvalidValuesNamingTheKey) {
   EXPECT_NE(errorOf("lidar: {max_points: -5}").find("lidar.max_points"), std::string::npos);
   EXPECT_NE(errorOf("lidar: {max_points: 2.5}").find("whole number"), std::string::npos);
   EXPECT_NE(errorOf("lidar: {sigma_dist: abc}").find("expected a number"), std::string::npos);
   EXPECT_NE(errorOf("lidar: {sigma_dist: .nan}").find("finite"), std::string::npos);
   EXPECT_NE(errorOf("lidar: 3").find("expected a map"), std::string::npos);
-  EXPECT_NE(errorOf("rig: {body_to_lidar: [1, 2, 3]}").find("16 numbers"), std::string::npos);
+  EXPECT_NE(errorOf("rig: {body_from_lidar: [1, 2, 3]}").find("16 numbers"), std::string::npos);
   EXPECT_NE(errorOf("lidar: {min_range: 20}").find("lidar.min_range"), std::string::npos);
   EXPECT_NE(errorOf("whole_box: {enabled: maybe}").find("true or false"), std::string::npos);
   EXPECT_NE(errorOf("a: [unclosed").find("not valid YAML"), std::string::npos);
-  EXPECT_NE(errorOf("rig: {body_to_lidar: [2,0,0,0, 0,1,0,0, 0,0,1,0, 0,0,0,1]}").find("rotation"),
-            std::string::npos);
+  EXPECT_NE(
+      errorOf("rig: {body_from_lidar: [2,0,0,0, 0,1,0,0, 0,0,1,0, 0,0,0,1]}").find("rotation"),
+      std::string::npos);
 }
 
 TEST(Config, MissingFileIsAnError) {

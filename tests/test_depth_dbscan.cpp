@@ -216,7 +216,7 @@ TEST(DepthDbscan, SimulatedPersonIsFoundDespiteNoiseAndHoles) {
   const DepthDbscanDetector det(DepthDetectorConfig{}, config.whole_box);
   for (int k = 0; k < 3; ++k) {
     const Pose pose =
-        w.robotPose(sim.timeOf(sim::Simulator::kDepth, k)) * sim.rig().cameras[0].body_to_depth;
+        w.robotPose(sim.timeOf(sim::Simulator::kDepth, k)) * sim.rig().cameras[0].body_from_depth;
     const DepthDetections out =
         det.detect(sim.depthFrame(k).frame, sim.rig().cameras[0].depth, pose);
     ASSERT_EQ(out.detections.size(), 1u) << "frame " << k;

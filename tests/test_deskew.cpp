@@ -28,7 +28,7 @@ Pose bodyAt(double t) {
 
 // A wall along y = 5 (x in [-4, 4], z in [0.5, 1.4]) swept left to right over kSweep,
 // each point measured from the LiDAR pose of its time.
-LidarScan wallScan(const Pose& body_to_lidar) {
+LidarScan wallScan(const Pose& body_from_lidar) {
   LidarScan scan;
   scan.stamp = kT0;
   constexpr int kPoints = 2000;
@@ -36,7 +36,7 @@ LidarScan wallScan(const Pose& body_to_lidar) {
     const double f = static_cast<double>(i) / kPoints;
     const double t = kT0 + kSweep * f;
     const Eigen::Vector3d world(-4.0 + 8.0 * f, 5.0, 0.5 + 0.1 * (i % 10));
-    const Pose world_from_lidar = bodyAt(t) * body_to_lidar;
+    const Pose world_from_lidar = bodyAt(t) * body_from_lidar;
     scan.points.push_back((world_from_lidar.inverse() * world).cast<float>());
     scan.times.push_back(t);
   }
@@ -80,10 +80,10 @@ Cloud pipelineWall(bool deskew, DeskewCounters* counters = nullptr) {
   Config config;
   config.lidar.deskew = deskew;
   Pipeline pipeline(config, Mode::kLidar);
-  const Pose body_to_lidar = config.rig.toRig().body_to_lidar;
+  const Pose body_from_lidar = config.rig.toRig().body_from_lidar;
   for (int k = -5; k <= 0; ++k)
     pipeline.process(OdometryMsg{kT0 + 0.01 * k, bodyAt(kT0 + 0.01 * k)});
-  pipeline.process(wallScan(body_to_lidar));
+  pipeline.process(wallScan(body_from_lidar));
   for (int k = 1; k <= 20; ++k)
     pipeline.process(OdometryMsg{kT0 + 0.01 * k, bodyAt(kT0 + 0.01 * k)});
   pipeline.flush();
@@ -157,8 +157,8 @@ TEST(Deskew, SameInputSameOutputBitForBit) {
 TEST(Deskew, WithoutTimesOrWithDeskewOffTheScanIsUsedAsMeasured) {
   // The same scan with and without times, deskew on and off: the detector sees the same
   // points exactly when it should.
-  const Pose body_to_lidar = Config{}.rig.toRig().body_to_lidar;
-  LidarScan timed = wallScan(body_to_lidar);
+  const Pose body_from_lidar = Config{}.rig.toRig().body_from_lidar;
+  LidarScan timed = wallScan(body_from_lidar);
   LidarScan untimed = timed;
   untimed.times.clear();
   const auto cloudOf = [](const LidarScan& scan, bool deskew) {

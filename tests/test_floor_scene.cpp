@@ -38,9 +38,9 @@ Scores run(Mode mode, const Variant& v) {
   config.rig.floor_z = v.floor_z;
   SensorRig rig = config.rig.toRig();
   if (v.lidar_pitch_deg != 0.0)
-    rig.body_to_lidar.rotate(
+    rig.body_from_lidar.rotate(
         Eigen::AngleAxisd(v.lidar_pitch_deg * M_PI / 180.0, Eigen::Vector3d::UnitY()));
-  config.rig.body_to_lidar = rig.body_to_lidar.matrix();  // the pipeline knows the mount
+  config.rig.body_from_lidar = rig.body_from_lidar.matrix();  // the pipeline knows the mount
   sim::SimOptions options;
   options.duration = v.duration;
   options.depth.enabled = options.color.enabled = mode != Mode::kLidar;

@@ -14,7 +14,7 @@ CameraView forwardView(std::vector<Box2> boxes) {
   Pose world_from_camera = Pose::Identity();
   world_from_camera.linear() = bodyToOpticalRotation();  // optical axes in the body frame
   world_from_camera.translation() = Eigen::Vector3d(0, 0, 1.0);
-  view.world_to_camera = world_from_camera.inverse();
+  view.camera_from_world = world_from_camera.inverse();
   for (const Box2& b : boxes) view.boxes.push_back(Detection2D{b, 0.9, "person"});
   return view;
 }

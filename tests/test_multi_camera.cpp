@@ -52,12 +52,13 @@ TEST(MultiCamera, ConfigListsCamerasAndRoundTrips) {
   EXPECT_EQ(c.rig.cameras[1].depth_size[0], 640);  // a default of the item
   const SensorRig rig = c.rig.toRig();
   // The rear camera looks along the body's -x axis.
-  const Eigen::Vector3d forward = rig.cameras[1].body_to_depth.linear() * Eigen::Vector3d::UnitZ();
+  const Eigen::Vector3d forward =
+      rig.cameras[1].body_from_depth.linear() * Eigen::Vector3d::UnitZ();
   EXPECT_TRUE(forward.isApprox(-Eigen::Vector3d::UnitX(), 1e-12));
   const Config back = parseConfig(dumpConfig(c), "dump");
   ASSERT_EQ(back.rig.cameras.size(), 2u);
   EXPECT_EQ(back.rig.cameras[1].topics.color_info, "/rear/color/camera_info");
-  EXPECT_EQ(back.rig.cameras[1].body_to_color, c.rig.cameras[1].body_to_color);
+  EXPECT_EQ(back.rig.cameras[1].body_from_color, c.rig.cameras[1].body_from_color);
   EXPECT_EQ(dumpConfig(back), dumpConfig(c));
   // None at all (a LiDAR-only robot), also through the dump.
   const Config none = parseConfig("rig: {cameras: []}", "none");

@@ -61,7 +61,7 @@ TEST(PipelineFusion, TwoDBoxesOlderThanTheirLifetimeAreIgnored) {
   ASSERT_EQ(probe.last().detections.size(), 1u);
   const SensorRig rig = Config{}.rig.toRig();
   const auto rect = rig.cameras[0].color.projectBox(probe.last().detections[0].box,
-                                                    rig.cameras[0].body_to_color.inverse());
+                                                    rig.cameras[0].body_from_color.inverse());
   ASSERT_TRUE(rect.has_value());
 
   const double lifetime = Config{}.pipeline.boxes_lifetime;

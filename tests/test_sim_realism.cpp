@@ -34,7 +34,7 @@ SimOptions certain() {
 
 Box2 wholeBox(const Simulator& sim, int actor) {
   const World& w = sim.world();
-  const Pose cam = w.robotPose(0.0) * sim.rig().cameras[0].body_to_color;
+  const Pose cam = w.robotPose(0.0) * sim.rig().cameras[0].body_from_color;
   return *sim.rig().cameras[0].color.projectBox(w.actorsAt(0.0)[actor].box, cam.inverse());
 }
 
@@ -159,7 +159,7 @@ TEST(SimRealism, PillarsDrawFalsePositivesAtTheConfiguredRate) {
   o.duration = 200.0;
   o.calibration = {0.0, 0.0};
   Simulator sim(w, defaultRig(), o);
-  const Pose cam = w.robotPose(0.0) * sim.rig().cameras[0].body_to_color;
+  const Pose cam = w.robotPose(0.0) * sim.rig().cameras[0].body_from_color;
   const Silhouette pillar = visibleSilhouette(w.sceneAt(0.0), personLikeStatics(w, 1.9)[0], cam,
                                               sim.rig().cameras[0].color);
   ASSERT_TRUE(pillar.box);
@@ -269,18 +269,20 @@ TEST(SimRealism, TheRigRenderedIsOffTheRigReportedByTheCalibrationError) {
   Simulator a("office", 1, nominal), b("office", 1, nominal), c("office", 2, nominal);
   const CameraRig& n = nominal.cameras[0];
   const CameraRig& t = a.trueRig().cameras[0];
-  EXPECT_EQ(a.rig().cameras[0].body_to_depth.matrix(), n.body_to_depth.matrix()) << "reported";
-  const Pose e = t.body_to_depth * n.body_to_depth.inverse();  // the module's error
+  EXPECT_EQ(a.rig().cameras[0].body_from_depth.matrix(), n.body_from_depth.matrix()) << "reported";
+  const Pose e = t.body_from_depth * n.body_from_depth.inverse();  // the module's error
   EXPECT_NEAR(Eigen::AngleAxisd(e.linear()).angle(), 0.5 * std::numbers::pi / 180.0, 1e-9);
-  EXPECT_NEAR((t.body_to_depth.translation() - n.body_to_depth.translation()).norm(), 0.01, 1e-9);
+  EXPECT_NEAR((t.body_from_depth.translation() - n.body_from_depth.translation()).norm(), 0.01,
+              1e-9);
   // Depth and color move together, as one module.
-  const Pose ec = t.body_to_color * n.body_to_color.inverse();
+  const Pose ec = t.body_from_color * n.body_from_color.inverse();
   EXPECT_LT((ec.matrix() - e.matrix()).norm(), 1e-12);
-  EXPECT_EQ(b.trueRig().cameras[0].body_to_depth.matrix(), t.body_to_depth.matrix()) << "per seed";
-  EXPECT_NE(c.trueRig().cameras[0].body_to_depth.matrix(), t.body_to_depth.matrix());
+  EXPECT_EQ(b.trueRig().cameras[0].body_from_depth.matrix(), t.body_from_depth.matrix())
+      << "per seed";
+  EXPECT_NE(c.trueRig().cameras[0].body_from_depth.matrix(), t.body_from_depth.matrix());
   EXPECT_TRUE(a.meta().contains("true_rig"));
   Simulator exact("office", 1, nominal, SimOptions::oracle());
-  EXPECT_EQ(exact.trueRig().cameras[0].body_to_depth.matrix(), n.body_to_depth.matrix());
+  EXPECT_EQ(exact.trueRig().cameras[0].body_from_depth.matrix(), n.body_from_depth.matrix());
   EXPECT_FALSE(exact.meta().contains("true_rig"));
 }
 

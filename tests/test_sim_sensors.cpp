@@ -61,7 +61,7 @@ TEST(SimLidar, RangeNoiseAndDropoutsMatchTheOptions) {
   World w = bareWorld(5.0);
   w.people.push_back(standing(1, 2.0, 1.0));
   Simulator sim(w, defaultRig(), quiet());
-  const Pose pose = w.robotPose(0.0) * sim.rig().body_to_lidar;
+  const Pose pose = w.robotPose(0.0) * sim.rig().body_from_lidar;
   const Scene scene = w.sceneAt(0.0);
   const LidarScan scan = sim.lidarScan(0).scan;
   double sum = 0, sum2 = 0;
@@ -230,7 +230,7 @@ TEST(SimDetector, VisiblePersonGetsAJitteredWholeBox) {
   World w = bareWorld(8.0);
   w.people.push_back(standing(1, 3.0, 0.3));
   Simulator sim(w, defaultRig(), quiet());
-  const Pose cam = w.robotPose(0.0) * sim.rig().cameras[0].body_to_color;
+  const Pose cam = w.robotPose(0.0) * sim.rig().cameras[0].body_from_color;
   const Box2 expected =
       *sim.rig().cameras[0].color.projectBox(w.actorsAt(0.0)[0].box, cam.inverse());
   EXPECT_DOUBLE_EQ(visibleFraction(w.sceneAt(0.0), 0, w.actorsAt(0.0)[0].cylinder, cam,
@@ -257,7 +257,7 @@ TEST(SimDetector, OccludedPersonIsMissed) {
   w.cylinders.push_back({"pillar", Cylinder{Eigen::Vector2d(2.5, 0.0), 0.4, 0.0, 2.8}});
   w.people.push_back(standing(1, 4.0, 0.0));
   Simulator sim(w, defaultRig(), quiet());
-  const Pose cam = w.robotPose(0.0) * sim.rig().cameras[0].body_to_color;
+  const Pose cam = w.robotPose(0.0) * sim.rig().cameras[0].body_from_color;
   EXPECT_EQ(visibleFraction(w.sceneAt(0.0), 0, w.actorsAt(0.0)[0].cylinder, cam,
                             sim.rig().cameras[0].color),
             0.0);

@@ -94,14 +94,14 @@ TEST(SimSweep, ASweepLongerThanTheScanPeriodIsRejected) {
 TEST(SimSweep, DeskewingWithTheTruePosesPutsReturnsBackOnTheRoom) {
   const World world = emptyRoom(2.0);  // turning at 2 rad/s
   const Simulator sim(world, defaultRig(), lidarOnly(0.1));
-  const Pose body_to_lidar = defaultRig().body_to_lidar;
+  const Pose body_from_lidar = defaultRig().body_from_lidar;
   LidarResult r = sim.lidarScan(2);
   const double t0 = sim.timeOf(Simulator::kLidar, 2);
   for (double& t : r.scan.times) t += t0;
   r.scan.stamp = t0;
-  const Pose at_stamp = world.robotPose(t0) * body_to_lidar;
+  const Pose at_stamp = world.robotPose(t0) * body_from_lidar;
   const LidarPoseAt truth = [&](double t) -> std::optional<Pose> {
-    return world.robotPose(t) * body_to_lidar;
+    return world.robotPose(t) * body_from_lidar;
   };
   const LidarScan fixed = deskewScan(r.scan, at_stamp, truth);
   const auto worst = [&](const LidarScan& scan) {

@@ -36,7 +36,7 @@ const OfficeRun& office() {
       DepthResult r = sim.depthFrame(k);
       const double t = sim.timeOf(Simulator::kDepth, k);
       out.frames.push_back({std::move(r.frame),
-                            sim.world().robotPose(t) * rig.cameras[0].body_to_depth,
+                            sim.world().robotPose(t) * rig.cameras[0].body_from_depth,
                             sim.world().actorsAt(t), std::move(r.pixels_per_actor)});
     }
     return out;

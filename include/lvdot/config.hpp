@@ -42,10 +42,10 @@ struct CameraTopics {
 struct CameraConfig {
   std::string name = "front";  // for messages and debug pictures; unique
   CameraTopics topics;
-  Eigen::Matrix4d body_to_depth = Eigen::Matrix4d::Identity();
+  Eigen::Matrix4d body_from_depth = Eigen::Matrix4d::Identity();
   std::array<double, 4> depth_intrinsics{337.2, 432.9, 320.0, 240.0};  // fx, fy, cx, cy
   std::array<int, 2> depth_size{640, 480};                             // width, height
-  Eigen::Matrix4d body_to_color = Eigen::Matrix4d::Identity();
+  Eigen::Matrix4d body_from_color = Eigen::Matrix4d::Identity();
   std::array<double, 4> color_intrinsics{615.0, 615.0, 320.0, 240.0};
   std::array<int, 2> color_size{640, 480};
 
@@ -55,7 +55,7 @@ struct CameraConfig {
 
 // Where the sensors sit. Matrices as in CameraConfig.
 struct RigConfig {
-  Eigen::Matrix4d body_to_lidar = Eigen::Matrix4d::Identity();
+  Eigen::Matrix4d body_from_lidar = Eigen::Matrix4d::Identity();
   // The cameras, the primary first (see SensorRig::cameras); an empty list: no camera.
   std::vector<CameraConfig> cameras{CameraConfig{}};
   // World z of the floor (pipeline.floor fixed; with auto, the height used until the first

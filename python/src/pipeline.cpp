@@ -211,7 +211,7 @@ flush() returns the rest at the end of the input.)")
            "Body pose in the world: position (x, y, z) m and rotation (x, y, z, w).")
       .def("add_lidar", &PyPipeline::addLidar, py::arg("stamp"), py::arg("points"),
            "One LiDAR scan: float32 N×3 (x, y, z) or N×4 (x, y, z, intensity; ignored) in the "
-           "LiDAR's frame (rig.body_to_lidar).")
+           "LiDAR's frame (rig.body_from_lidar).")
       .def("add_depth", &PyPipeline::addDepth, py::arg("stamp"), py::arg("depth"),
            py::arg("camera") = 0,
            "One depth image H×W: uint16 millimetres or float32 metres, 0 = no return.")

@@ -8,7 +8,7 @@ import numpy as np
 
 import lvdot
 
-BODY_Z = 1.0  # the body (and the LiDAR, rig.body_to_lidar = identity) 1 m above the floor
+BODY_Z = 1.0  # the body (and the LiDAR, rig.body_from_lidar = identity) 1 m above the floor
 
 
 def walker_scan(t, rng, intensity=False):

@@ -138,7 +138,7 @@ void NodeCore::resolveExtrinsics(const std::string& frame, Pose& pose, const std
 void NodeCore::start() {
   if (body_frame_.empty()) body_frame_ = "base_link";
   rig_ = options_.config.rig.toRig();
-  resolveExtrinsics(lidar_frame_, rig_.body_to_lidar, "LiDAR");
+  resolveExtrinsics(lidar_frame_, rig_.body_from_lidar, "LiDAR");
   std::vector<std::array<int, 2>> color_sizes;
   for (std::size_t i = 0; i < rig_.cameras.size(); ++i) {
     CameraRig& rig = rig_.cameras[i];
@@ -147,9 +147,9 @@ void NodeCore::start() {
     if (seen.color) rig.color = *seen.color;
     color_sizes.push_back({rig.color.width, rig.color.height});
     if (options_.mode == Mode::kLidar) continue;
-    resolveExtrinsics(seen.depth_frame, rig.body_to_depth, rig.name + " depth camera");
+    resolveExtrinsics(seen.depth_frame, rig.body_from_depth, rig.name + " depth camera");
     if (color_seen_ || !options_.det2d.empty())
-      resolveExtrinsics(seen.color_frame, rig.body_to_color, rig.name + " color camera");
+      resolveExtrinsics(seen.color_frame, rig.body_from_color, rig.name + " color camera");
   }
   Config config = options_.config;
   config.rig.update(rig_);

@@ -60,10 +60,10 @@ TEST(NodeCore, RigFromCameraInfoAndStaticTransforms) {
   ASSERT_TRUE(core.started());
   EXPECT_EQ(core.rig().cameras[0].depth.fx, 400);
   EXPECT_EQ(core.rig().cameras[0].depth.fy, 410);
-  EXPECT_EQ(core.rig().body_to_lidar.translation(), Eigen::Vector3d(0.0, 0.0, 0.3));
+  EXPECT_EQ(core.rig().body_from_lidar.translation(), Eigen::Vector3d(0.0, 0.0, 0.3));
   // No depth frame name: its extrinsics stay the configured ones, and a note says so.
-  EXPECT_TRUE(
-      core.rig().cameras[0].body_to_depth.isApprox(RigConfig{}.toRig().cameras[0].body_to_depth));
+  EXPECT_TRUE(core.rig().cameras[0].body_from_depth.isApprox(
+      RigConfig{}.toRig().cameras[0].body_from_depth));
   EXPECT_FALSE(core.notes().empty());
 }
 

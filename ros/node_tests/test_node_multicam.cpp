@@ -74,10 +74,11 @@ TEST(NodeCoreMultiCamera, FramesAndIntrinsicsLandInTheirCamera) {
   expectSameCamera(rig.cameras[1].depth, kRearDepth, "rear depth");
   expectSameCamera(rig.cameras[1].color, kRearColor, "rear color");
   expectSameCamera(rig.cameras[0].color, configured.cameras[0].color, "front color");
-  EXPECT_TRUE(rig.cameras[0].body_to_depth.isApprox(front, 1e-12));
-  EXPECT_TRUE(rig.cameras[1].body_to_depth.isApprox(rearMount(), 1e-12));
+  EXPECT_TRUE(rig.cameras[0].body_from_depth.isApprox(front, 1e-12));
+  EXPECT_TRUE(rig.cameras[1].body_from_depth.isApprox(rearMount(), 1e-12));
   // No color image, no det2d: the color mounts stay the configured ones.
-  EXPECT_EQ(rig.cameras[1].body_to_color.matrix(), configured.cameras[1].body_to_color.matrix());
+  EXPECT_EQ(rig.cameras[1].body_from_color.matrix(),
+            configured.cameras[1].body_from_color.matrix());
   const PipelineCounters& c = core.pipeline()->counters();
   EXPECT_EQ(c.depth_frames, 2);
   EXPECT_EQ(c.depth_processed, 2);
@@ -109,7 +110,8 @@ TEST(NodeCoreMultiCamera, CameraOutOfRangeIsIgnored) {
   expectSameCamera(rig.cameras[1].depth, kRearDepth, "rear depth");
   expectSameCamera(rig.cameras[1].color, configured.cameras[1].color, "rear color");
   for (std::size_t i = 0; i < 2; ++i)  // no frame name reached a camera
-    EXPECT_EQ(rig.cameras[i].body_to_depth.matrix(), configured.cameras[i].body_to_depth.matrix());
+    EXPECT_EQ(rig.cameras[i].body_from_depth.matrix(),
+              configured.cameras[i].body_from_depth.matrix());
   // The rear frame reached the pipeline; with no front (primary) frame to tick on, no tick
   // took it.
   EXPECT_EQ(core.pipeline()->counters().depth_frames, 1);

@@ -67,7 +67,7 @@ TEST(NodeSoak, CameraGapGivesLidarOnlyFramesThenFusedAgainAtTheSameLatency) {
   // What the bag's camera_info and /tf_static tell (the frame names are not given: the
   // configured extrinsics, the simulator's, are used).
   core.setCamera(Sensor::kDepth, rig.cameras.front().depth);
-  core.addStatic("base_link", "lidar", rig.body_to_lidar);
+  core.addStatic("base_link", "lidar", rig.body_from_lidar);
 
   LatencyMonitor latency;
   TimingSummary before, during, after;

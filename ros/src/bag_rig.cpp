@@ -198,14 +198,14 @@ BagRig readRig(MessageSource& source, const TopicPlan& plan, const BagReaderOpti
   for (std::size_t i = 0; i < cameras; ++i) readCameraStreams(source, plan, o, i, out);
   warnSharedFrames(out);
   const std::string& body = out.frames.body;
-  extrinsics(tf, body, out.frames.lidar, o.tf_static, out.rig.body_to_lidar,
+  extrinsics(tf, body, out.frames.lidar, o.tf_static, out.rig.body_from_lidar,
              out.sources.lidar_extrinsics, out);
   for (std::size_t i = 0; i < cameras; ++i) {
     CameraRig& rig = out.rig.cameras[i];
     CameraSources& from = out.sources.cameras[i];
-    extrinsics(tf, body, out.frames.cameras[i].depth, o.tf_static, rig.body_to_depth,
+    extrinsics(tf, body, out.frames.cameras[i].depth, o.tf_static, rig.body_from_depth,
                from.depth_extrinsics, out);
-    extrinsics(tf, body, out.frames.cameras[i].color, o.tf_static, rig.body_to_color,
+    extrinsics(tf, body, out.frames.cameras[i].color, o.tf_static, rig.body_from_color,
                from.color_extrinsics, out);
   }
   return out;

@@ -82,8 +82,8 @@ std::optional<Pose> StaticTransforms::edge(const std::string& child) const {
 }
 
 void StaticTransforms::add(const std::string& parent, const std::string& child,
-                           const Pose& parent_to_child) {
-  edges_[stripSlash(child)] = Edge{stripSlash(parent), parent_to_child};
+                           const Pose& parent_from_child) {
+  edges_[stripSlash(child)] = Edge{stripSlash(parent), parent_from_child};
 }
 
 std::pair<Pose, std::string> StaticTransforms::toRoot(const std::string& frame) const {
@@ -113,14 +113,14 @@ std::optional<Pose> StaticTransforms::lookup(const std::string& base,
 msg::TFMessage rigTransforms(const SensorRig& rig, const FrameIds& frames, double stamp) {
   const ros::Time t = toRosTime(stamp, "tf_static stamp");
   msg::TFMessage out;
-  out.transforms.push_back(toTransform(rig.body_to_lidar, t, frames.body, frames.lidar));
+  out.transforms.push_back(toTransform(rig.body_from_lidar, t, frames.body, frames.lidar));
   for (std::size_t i = 0; i < rig.cameras.size(); ++i) {
     const CameraRig& c = rig.cameras[i];
     const CameraFrames f = frames.camera(i, c.name);
-    out.transforms.push_back(toTransform(c.body_to_depth, t, frames.body, f.depth));
+    out.transforms.push_back(toTransform(c.body_from_depth, t, frames.body, f.depth));
     if (f.color != f.depth) {
-      out.transforms.push_back(toTransform(c.body_to_color, t, frames.body, f.color));
-    } else if (!c.body_to_color.isApprox(c.body_to_depth, 1e-12)) {
+      out.transforms.push_back(toTransform(c.body_from_color, t, frames.body, f.color));
+    } else if (!c.body_from_color.isApprox(c.body_from_depth, 1e-12)) {
       throw ConversionError("depth and color of camera '" + c.name + "' share the frame '" +
                             f.color + "' but have different extrinsics");
     }

@@ -102,8 +102,8 @@ TEST(RosBag, RigAndFramesComeFromTheBag) {
   const std::string path = dir.file("rig.bag");
   // A rig unlike the configuration's defaults, so nothing can come from the fallback.
   SensorRig rig = sim::defaultRig();
-  rig.body_to_lidar = makePose(0.05, -0.02, 0.3, 0.1);
-  rig.cameras[0].body_to_color.translation().y() = -0.035;
+  rig.body_from_lidar = makePose(0.05, -0.02, 0.3, 0.1);
+  rig.cameras[0].body_from_color.translation().y() = -0.035;
   rig.cameras[0].depth = PinholeCamera{390.5, 391.25, 321.0, 238.5, 640, 480};
   rig.cameras[0].color = PinholeCamera{610.0, 611.0, 330.0, 250.0, 1280, 720};
   FrameIds frames;
@@ -131,9 +131,9 @@ TEST(RosBag, RigAndFramesComeFromTheBag) {
   EXPECT_TRUE(from.lidar_extrinsics && cam.depth_extrinsics && cam.color_extrinsics);
   EXPECT_TRUE(cam.depth_intrinsics && cam.color_intrinsics);
   const SensorRig& got = reader.rig();
-  EXPECT_TRUE(got.body_to_lidar.isApprox(rig.body_to_lidar, 1e-12));
-  EXPECT_TRUE(got.cameras[0].body_to_depth.isApprox(rig.cameras[0].body_to_depth, 1e-12));
-  EXPECT_TRUE(got.cameras[0].body_to_color.isApprox(rig.cameras[0].body_to_color, 1e-12));
+  EXPECT_TRUE(got.body_from_lidar.isApprox(rig.body_from_lidar, 1e-12));
+  EXPECT_TRUE(got.cameras[0].body_from_depth.isApprox(rig.cameras[0].body_from_depth, 1e-12));
+  EXPECT_TRUE(got.cameras[0].body_from_color.isApprox(rig.cameras[0].body_from_color, 1e-12));
   for (const auto& [a, b] : {std::pair(got.cameras[0].depth, rig.cameras[0].depth),
                              std::pair(got.cameras[0].color, rig.cameras[0].color)}) {
     EXPECT_EQ(a.fx, b.fx);
@@ -150,7 +150,7 @@ TEST(RosBag, RigAndFramesComeFromTheBag) {
   BagReader partial(path, options);
   EXPECT_FALSE(partial.hasDepth());
   EXPECT_FALSE(partial.rigSources().lidar_extrinsics);  // no chain body → elsewhere
-  EXPECT_TRUE(partial.rig().body_to_lidar.isApprox(RigConfig{}.toRig().body_to_lidar));
+  EXPECT_TRUE(partial.rig().body_from_lidar.isApprox(RigConfig{}.toRig().body_from_lidar));
   ASSERT_EQ(partial.warnings().size(), 1u);
   EXPECT_NE(partial.warnings()[0].find("'elsewhere'"), std::string::npos);
   const Stamps stamps = readAll(partial);

@@ -48,16 +48,16 @@ SensorRig writtenRig() {
   CameraRig& front = rig.cameras[0];
   front.depth = PinholeCamera{390.5, 391.25, 321.0, 238.5, 640, 480};
   front.color = PinholeCamera{610.0, 611.0, 322.0, 241.0, 640, 480};
-  front.body_to_color.translation().y() = -0.015;
+  front.body_from_color.translation().y() = -0.015;
   CameraRig rear;
   rear.name = "rear";
   Eigen::Matrix3d back;  // optical z along body -x, x along body +y, y down
   back << 0, 0, -1, 1, 0, 0, 0, -1, 0;
-  rear.body_to_depth.linear() = back;
-  rear.body_to_depth.translation() = Eigen::Vector3d(-0.12, 0.0, 0.05);
+  rear.body_from_depth.linear() = back;
+  rear.body_from_depth.translation() = Eigen::Vector3d(-0.12, 0.0, 0.05);
   rear.depth = PinholeCamera{211.5, 212.25, 212.0, 120.5, 424, 240};
-  rear.body_to_color = rear.body_to_depth;
-  rear.body_to_color.translation().y() = 0.015;
+  rear.body_from_color = rear.body_from_depth;
+  rear.body_from_color.translation().y() = 0.015;
   rear.color = PinholeCamera{305.0, 306.0, 160.0, 120.0, 320, 240};
   rig.cameras.push_back(rear);
   return rig;
@@ -152,14 +152,16 @@ TEST(RosMultiCamera, EachCameraRoundTripsOnItsOwnTopicsAndFrames) {
   ASSERT_EQ(got.cameras.size(), 2u);
   ASSERT_EQ(from.cameras.size(), 2u);
   EXPECT_TRUE(from.lidar_extrinsics);
-  EXPECT_TRUE(got.body_to_lidar.isApprox(want.body_to_lidar, 1e-12));
+  EXPECT_TRUE(got.body_from_lidar.isApprox(want.body_from_lidar, 1e-12));
   for (std::size_t i = 0; i < 2; ++i) {
     const CameraSources& s = from.cameras[i];
     EXPECT_TRUE(s.depth_extrinsics && s.color_extrinsics) << i;
     EXPECT_TRUE(s.depth_intrinsics && s.color_intrinsics) << i;
     EXPECT_EQ(got.cameras[i].name, want.cameras[i].name);
-    EXPECT_TRUE(got.cameras[i].body_to_depth.isApprox(want.cameras[i].body_to_depth, 1e-12)) << i;
-    EXPECT_TRUE(got.cameras[i].body_to_color.isApprox(want.cameras[i].body_to_color, 1e-12)) << i;
+    EXPECT_TRUE(got.cameras[i].body_from_depth.isApprox(want.cameras[i].body_from_depth, 1e-12))
+        << i;
+    EXPECT_TRUE(got.cameras[i].body_from_color.isApprox(want.cameras[i].body_from_color, 1e-12))
+        << i;
     expectSameCamera(got.cameras[i].depth, want.cameras[i].depth, "depth " + std::to_string(i));
     expectSameCamera(got.cameras[i].color, want.cameras[i].color, "color " + std::to_string(i));
   }
@@ -225,8 +227,8 @@ TEST(RosMultiCamera, ACameraTheBagLacksComesFromTheConfiguration) {
   const CameraRig& got = reader.rig().cameras[1];
   const CameraRig fallback = options.rig.toRig().cameras[1];
   EXPECT_EQ(got.name, "rear");
-  EXPECT_EQ(got.body_to_depth.matrix(), fallback.body_to_depth.matrix());
-  EXPECT_EQ(got.body_to_color.matrix(), fallback.body_to_color.matrix());
+  EXPECT_EQ(got.body_from_depth.matrix(), fallback.body_from_depth.matrix());
+  EXPECT_EQ(got.body_from_color.matrix(), fallback.body_from_color.matrix());
   expectSameCamera(got.depth, fallback.depth, "rear depth");
   expectSameCamera(got.color, fallback.color, "rear color");
   expectSameCamera(reader.rig().cameras[0].depth, front_only.cameras[0].depth, "front depth");
@@ -274,8 +276,10 @@ TEST(RosMultiCamera, WriterChecksCamerasAndTheirFrames) {
   EXPECT_EQ(reader.frames().cameras[1].depth, "r_depth");
   EXPECT_EQ(reader.frames().cameras[1].color, "r_color");
   EXPECT_TRUE(reader.rigSources().cameras[1].depth_extrinsics);
-  EXPECT_TRUE(reader.rig().cameras[1].body_to_depth.isApprox(rig.cameras[1].body_to_depth, 1e-12));
-  EXPECT_TRUE(reader.rig().cameras[1].body_to_color.isApprox(rig.cameras[1].body_to_color, 1e-12));
+  EXPECT_TRUE(
+      reader.rig().cameras[1].body_from_depth.isApprox(rig.cameras[1].body_from_depth, 1e-12));
+  EXPECT_TRUE(
+      reader.rig().cameras[1].body_from_color.isApprox(rig.cameras[1].body_from_color, 1e-12));
   const Stamps stamps = readAll(reader);
   EXPECT_EQ(stamps.of[2].size(), 1u);
   EXPECT_EQ(reader.counts().at("/rear/depth/image_rect_raw").read, 1);

@@ -49,9 +49,9 @@ TEST(RosTf, SiblingsMeetAtTheirCommonAncestor) {
   StaticTransforms tf;
   tf.add("base_link", "lidar", makePose(0, 0, 0.3, 0.0));
   tf.add("base_link", "camera", makePose(0.2, 0, 0.1, 0.0));
-  const auto lidar_to_camera = tf.lookup("lidar", "camera");
-  ASSERT_TRUE(lidar_to_camera);
-  EXPECT_TRUE(lidar_to_camera->translation().isApprox(Eigen::Vector3d(0.2, 0, -0.2), 1e-12));
+  const auto lidar_from_camera = tf.lookup("lidar", "camera");
+  ASSERT_TRUE(lidar_from_camera);
+  EXPECT_TRUE(lidar_from_camera->translation().isApprox(Eigen::Vector3d(0.2, 0, -0.2), 1e-12));
   EXPECT_TRUE(tf.lookup("base_link", "base_link")->isApprox(Pose::Identity()));
 }
 
@@ -86,26 +86,26 @@ TEST(RosTf, BadTransformsAreRejectedByName) {
 TEST(RosTf, RigRoundTripsThroughATFMessage) {
   SensorRig rig;
   rig.cameras.emplace_back();
-  rig.body_to_lidar = makePose(0.0, 0.0, 0.1, 0.3);
-  rig.cameras[0].body_to_depth.linear() = bodyToOpticalRotation();
-  rig.cameras[0].body_to_depth.translation() = Eigen::Vector3d(0.1, 0.02, 0.0);
-  rig.cameras[0].body_to_color = rig.cameras[0].body_to_depth;
-  rig.cameras[0].body_to_color.translation().y() = -0.03;
+  rig.body_from_lidar = makePose(0.0, 0.0, 0.1, 0.3);
+  rig.cameras[0].body_from_depth.linear() = bodyToOpticalRotation();
+  rig.cameras[0].body_from_depth.translation() = Eigen::Vector3d(0.1, 0.02, 0.0);
+  rig.cameras[0].body_from_color = rig.cameras[0].body_from_depth;
+  rig.cameras[0].body_from_color.translation().y() = -0.03;
   const FrameIds frames;
   const msg::TFMessage m = rigTransforms(rig, frames, 1700000000.0);
   ASSERT_EQ(m.transforms.size(), 3u);
   EXPECT_EQ(m.transforms[0].header.stamp, ros::Time(1700000000, 0));
   StaticTransforms tf;
   tf.add(m);
-  EXPECT_TRUE(tf.lookup("base_link", frames.lidar)->isApprox(rig.body_to_lidar, 1e-12));
+  EXPECT_TRUE(tf.lookup("base_link", frames.lidar)->isApprox(rig.body_from_lidar, 1e-12));
   EXPECT_TRUE(tf.lookup("base_link", frames.cameras[0].depth)
-                  ->isApprox(rig.cameras[0].body_to_depth, 1e-12));
+                  ->isApprox(rig.cameras[0].body_from_depth, 1e-12));
   EXPECT_TRUE(tf.lookup("base_link", frames.cameras[0].color)
-                  ->isApprox(rig.cameras[0].body_to_color, 1e-12));
+                  ->isApprox(rig.cameras[0].body_from_color, 1e-12));
   // Depth and color may share a frame only when they share the pose.
   FrameIds shared;
   shared.cameras[0].color = shared.cameras[0].depth;
   EXPECT_THROW(rigTransforms(rig, shared, 1.0), ConversionError);
-  rig.cameras[0].body_to_color = rig.cameras[0].body_to_depth;
+  rig.cameras[0].body_from_color = rig.cameras[0].body_from_depth;
   EXPECT_EQ(rigTransforms(rig, shared, 1.0).transforms.size(), 2u);
 }

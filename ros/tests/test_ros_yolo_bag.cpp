@@ -96,7 +96,7 @@ Written writeBag(const Scene& s, const std::string& path) {
     throw std::runtime_error(s.photo + " missing: install package darknet (scripts/install-deps)");
   SensorRig rig = RigConfig{}.toRig();
   CameraRig& cam = rig.cameras.at(0);
-  if (!cam.body_to_color.isApprox(cam.body_to_depth))
+  if (!cam.body_from_color.isApprox(cam.body_from_depth))
     throw std::logic_error("the default camera's depth and color mounts differ");
   Written w{cameraFor(s, photo.size()), {}};
   cam.color = w.camera.color;
@@ -117,7 +117,7 @@ Written writeBag(const Scene& s, const std::string& path) {
   // reaches the floor.
   const double u = 0.5 * (s.object.x1 + s.object.x2);
   const Eigen::Vector3d centre = w.camera.color.backProject(u, w.camera.color.cy, kDistance);
-  w.object = body * cam.body_to_color * centre;
+  w.object = body * cam.body_from_color * centre;
   w.object.z() = 0.5 * s.height;
   return w;
 }

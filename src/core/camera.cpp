@@ -14,7 +14,7 @@ Eigen::Vector3d PinholeCamera::backProject(double u, double v, double z) const {
   return Eigen::Vector3d((u - cx) * z / fx, (v - cy) * z / fy, z);
 }
 
-std::optional<Box2> PinholeCamera::projectBox(const Box3& box, const Pose& world_to_cam) const {
+std::optional<Box2> PinholeCamera::projectBox(const Box3& box, const Pose& cam_from_world) const {
   const Eigen::Vector3d lo = box.min(), hi = box.max();
   double u1 = std::numeric_limits<double>::max(), v1 = u1;
   double u2 = std::numeric_limits<double>::lowest(), v2 = u2;
@@ -24,7 +24,7 @@ std::optional<Box2> PinholeCamera::projectBox(const Box3& box, const Pose& world
                                  (i & 4) ? hi.z() : lo.z());
     // Corners behind the camera are clamped to a near plane so a box straddling the
     // camera still projects to the part of the image it covers.
-    Eigen::Vector3d c = world_to_cam * corner;
+    Eigen::Vector3d c = cam_from_world * corner;
     if (c.z() > 0.05) ++in_front;
     c.z() = std::max(c.z(), 0.05);
     const Eigen::Vector2d px(fx * c.x() / c.z() + cx, fy * c.y() / c.z() + cy);

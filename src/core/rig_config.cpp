@@ -27,22 +27,22 @@ Pose toPose(const Eigen::Matrix4d& m) {
 }  // namespace
 
 CameraConfig::CameraConfig() {
-  body_to_depth = mountMatrix(bodyToOpticalRotation(), Eigen::Vector3d(0.1, 0.0, 0.0));
-  body_to_color = body_to_depth;
+  body_from_depth = mountMatrix(bodyToOpticalRotation(), Eigen::Vector3d(0.1, 0.0, 0.0));
+  body_from_color = body_from_depth;
 }
 
 CameraRig CameraConfig::toRig() const {
-  return CameraRig{name, toPose(body_to_depth), camera(depth_intrinsics, depth_size),
-                   toPose(body_to_color), camera(color_intrinsics, color_size)};
+  return CameraRig{name, toPose(body_from_depth), camera(depth_intrinsics, depth_size),
+                   toPose(body_from_color), camera(color_intrinsics, color_size)};
 }
 
 RigConfig::RigConfig() {
-  body_to_lidar = mountMatrix(Eigen::Matrix3d::Identity(), Eigen::Vector3d(0.0, 0.0, 0.1));
+  body_from_lidar = mountMatrix(Eigen::Matrix3d::Identity(), Eigen::Vector3d(0.0, 0.0, 0.1));
 }
 
 SensorRig RigConfig::toRig() const {
   SensorRig rig;
-  rig.body_to_lidar = toPose(body_to_lidar);
+  rig.body_from_lidar = toPose(body_from_lidar);
   for (const CameraConfig& c : cameras) rig.cameras.push_back(c.toRig());
   return rig;
 }
@@ -52,14 +52,14 @@ void RigConfig::update(const SensorRig& rig) {
     throw std::invalid_argument("rig of " + std::to_string(rig.cameras.size()) +
                                 " cameras for a configuration of " +
                                 std::to_string(cameras.size()));
-  body_to_lidar = rig.body_to_lidar.matrix();
+  body_from_lidar = rig.body_from_lidar.matrix();
   for (std::size_t i = 0; i < cameras.size(); ++i) {
     CameraConfig& c = cameras[i];
     const CameraRig& r = rig.cameras[i];
-    c.body_to_depth = r.body_to_depth.matrix();
+    c.body_from_depth = r.body_from_depth.matrix();
     c.depth_intrinsics = {r.depth.fx, r.depth.fy, r.depth.cx, r.depth.cy};
     c.depth_size = {r.depth.width, r.depth.height};
-    c.body_to_color = r.body_to_color.matrix();
+    c.body_from_color = r.body_from_color.matrix();
     c.color_intrinsics = {r.color.fx, r.color.fy, r.color.cx, r.color.cy};
     c.color_size = {r.color.width, r.color.height};
   }

@@ -110,7 +110,7 @@ void markPersons(std::vector<Detection>& boxes, const FusionInput& in, const Fus
         Eigen::MatrixXd::Constant(static_cast<Eigen::Index>(boxes.size()),
                                   static_cast<Eigen::Index>(view.boxes.size()), kForbidden);
     for (std::size_t i = 0; i < boxes.size(); ++i) {
-      const auto rect = view.camera.projectBox(boxes[i].box, view.world_to_camera);
+      const auto rect = view.camera.projectBox(boxes[i].box, view.camera_from_world);
       if (!rect) continue;
       for (std::size_t j = 0; j < view.boxes.size(); ++j) {
         const double overlap = iou(view.boxes[j].box, *rect);

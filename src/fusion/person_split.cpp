@@ -20,7 +20,7 @@ double columnOverlap(const Box2& a, const Box2& b) {
 std::vector<int> personsInside(const Detection& detection, const CameraView& view,
                                double split_coverage, double max_column_overlap) {
   std::vector<int> inside;
-  const auto rect = view.camera.projectBox(detection.box, view.world_to_camera);
+  const auto rect = view.camera.projectBox(detection.box, view.camera_from_world);
   if (!rect) return inside;
   for (std::size_t i = 0; i < view.boxes.size(); ++i) {
     if (coverage(view.boxes[i].box, *rect) >= split_coverage) inside.push_back(static_cast<int>(i));
@@ -76,7 +76,7 @@ std::vector<Detection> splitByPersons(const Detection& detection, const CameraVi
   if (persons.size() < 2) return {};
   std::vector<Cloud> parts(persons.size());
   for (const Point& p : detection.points) {
-    const auto px = view.camera.project(view.world_to_camera * p.cast<double>());
+    const auto px = view.camera.project(view.camera_from_world * p.cast<double>());
     if (!px) continue;  // behind the camera: no column to judge by
     const int k = ownerOf(px->x(), view, persons);
     if (k >= 0) parts[static_cast<std::size_t>(k)].push_back(p);

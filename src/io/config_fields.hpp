@@ -22,11 +22,11 @@ void visitCamera(CameraConfig& c, V& v) {
   v.field("depth_info_topic", c.topics.depth_info, "sensor_msgs/CameraInfo of the depth stream");
   v.field("color_topic", c.topics.color, "sensor_msgs/Image, rgb8 or bgr8");
   v.field("color_info_topic", c.topics.color_info, "sensor_msgs/CameraInfo of the color stream");
-  v.field("body_to_depth", c.body_to_depth,
+  v.field("body_from_depth", c.body_from_depth,
           "row-major 4x4 pose of the depth optical frame in the body frame");
   v.field("depth_intrinsics", c.depth_intrinsics, "[fx, fy, cx, cy] pixels", kPositive);
   v.field("depth_size", c.depth_size, "[width, height] pixels", Range{1, 16384});
-  v.field("body_to_color", c.body_to_color,
+  v.field("body_from_color", c.body_from_color,
           "row-major 4x4 pose of the color optical frame in the body frame");
   v.field("color_intrinsics", c.color_intrinsics, "[fx, fy, cx, cy] pixels", kPositive);
   v.field("color_size", c.color_size, "[width, height] pixels", Range{1, 16384});
@@ -34,7 +34,8 @@ void visitCamera(CameraConfig& c, V& v) {
 
 template <class V>
 void visitRig(RigConfig& c, V& v) {
-  v.field("body_to_lidar", c.body_to_lidar, "row-major 4x4 pose of the LiDAR in the body frame");
+  v.field("body_from_lidar", c.body_from_lidar,
+          "row-major 4x4 pose of the LiDAR in the body frame");
   v.list("cameras", c.cameras, "RGB-D cameras, the primary first ([] for none)",
          [&](CameraConfig& camera) { visitCamera(camera, v); });
   v.field("floor_z", c.floor_z,

@@ -80,14 +80,22 @@ std::string movedHint(const std::string& key) {
       {"topics.depth_info", "depth_info_topic"},
       {"topics.color", "color_topic"},
       {"topics.color_info", "color_info_topic"},
-      {"rig.body_to_camera_depth", "body_to_depth"},
-      {"rig.body_to_camera_color", "body_to_color"},
+      {"rig.body_to_camera_depth", "body_from_depth"},
+      {"rig.body_to_camera_color", "body_from_color"},
       {"rig.depth_intrinsics", "depth_intrinsics"},
       {"rig.depth_size", "depth_size"},
       {"rig.color_intrinsics", "color_intrinsics"},
       {"rig.color_size", "color_size"}};
   for (const auto& [old_key, now] : kMoved)
     if (key == old_key) return std::string(" (now per camera: rig.cameras[i].") + now + ")";
+  // Transforms are named a_from_b: the mounts' old a_to_b names, same matrices.
+  for (const char* sensor : {"lidar", "depth", "color"}) {
+    const std::string old_name = std::string("body_to_") + sensor;
+    if (key.size() >= old_name.size() &&
+        key.compare(key.size() - old_name.size(), old_name.size(), old_name) == 0)
+      return " (renamed body_from_" + std::string(sensor) + ": the same matrix, the pose of the " +
+             sensor + " sensor in the body frame)";
+  }
   // Keys whose meaning another key took over.
   static const std::pair<const char*, const char*> kSuperseded[] = {
       {"pipeline.sync_window",

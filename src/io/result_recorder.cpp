@@ -18,7 +18,7 @@ class ResultRecorder : public ResultSink {
     if (config.shots.images && i < rig.cameras.size()) {
       const CameraRig& cam = rig.cameras[i];
       camera_ = scaledCamera(config.shots.color ? cam.color : cam.depth, config.image_scale);
-      body_from_camera_ = config.shots.color ? cam.body_to_color : cam.body_to_depth;
+      body_from_camera_ = config.shots.color ? cam.body_from_color : cam.body_from_depth;
     }
   }
 

@@ -135,13 +135,13 @@ double Pipeline::estimateFloor(const SyncFrame& frame) {
   floor_samples_.clear();
   double top = std::numeric_limits<double>::lowest();  // the floor is below every sensor
   if (frame.scan) {
-    const Pose world_from_lidar = frame.world_from_body * rig_.body_to_lidar;
+    const Pose world_from_lidar = frame.world_from_body * rig_.body_from_lidar;
     appendScanSamples(frame.scan->points, world_from_lidar, 2, floor_samples_);
     top = std::max(top, world_from_lidar.translation().z());
   }
   for (const Posed<DepthFrame>& posed : frame.depth) {
     const CameraRig& camera = rig_.cameras[static_cast<std::size_t>(posed.message.camera)];
-    const Pose world_from_camera = posed.world_from_body * camera.body_to_depth;
+    const Pose world_from_camera = posed.world_from_body * camera.body_from_depth;
     appendDepthSamples(posed.message.depth, camera.depth, world_from_camera, 8,
                        config_.depth.max_depth, floor_samples_);
     top = std::max(top, world_from_camera.translation().z());

@@ -12,7 +12,7 @@ void Pipeline::detectLidar(const SyncFrame& frame, Detected& out, StageTimings& 
   if (!frame.scan) return;
   const LidarScan& scan = *frame.scan;
   // "world" is the floor's frame here (pipeline.hpp).
-  const Pose world_from_lidar = floor_from_world_ * frame.world_from_body * rig_.body_to_lidar;
+  const Pose world_from_lidar = floor_from_world_ * frame.world_from_body * rig_.body_from_lidar;
   LidarDetections det;
   if (config_.lidar.deskew && !scan.times.empty()) {
     LidarScan moved;
@@ -21,7 +21,7 @@ void Pipeline::detectLidar(const SyncFrame& frame, Detected& out, StageTimings& 
       const LidarPoseAt pose_at = [&](double time) -> std::optional<Pose> {
         const auto body = frame.sweep_poses.at(time, config_.pipeline.max_pose_gap);
         if (!body) return std::nullopt;
-        return floor_from_world_ * *body * rig_.body_to_lidar;
+        return floor_from_world_ * *body * rig_.body_from_lidar;
       };
       moved = deskewScan(scan, world_from_lidar, pose_at, &deskew_);
     }
@@ -59,7 +59,8 @@ void Pipeline::detectDepth(const SyncFrame& frame, Detected& out, StageTimings& 
   for (const Posed<DepthFrame>& posed : frame.depth) {
     const DepthFrame& depth = posed.message;
     const CameraRig& camera = rig_.cameras[static_cast<std::size_t>(depth.camera)];
-    const Pose world_from_camera = floor_from_world_ * posed.world_from_body * camera.body_to_depth;
+    const Pose world_from_camera =
+        floor_from_world_ * posed.world_from_body * camera.body_from_depth;
     VisualDepthResult det;
     {
       ScopedTimer t(timings, "depth detection");
@@ -86,7 +87,7 @@ std::vector<CameraView> Pipeline::viewsOf(const SyncFrame& frame, StageTimings& 
   const auto add = [&](const Detections2D& boxes, const Pose& world_from_body) {
     const CameraRig& camera = rig_.cameras[static_cast<std::size_t>(boxes.camera)];
     CameraView view{
-        camera.color, (floor_from_world_ * world_from_body * camera.body_to_color).inverse(), {}};
+        camera.color, (floor_from_world_ * world_from_body * camera.body_from_color).inverse(), {}};
     for (const Detection2D& b : boxes.boxes) {  // the dynamic classes only (a replay has all)
       const auto& kept = config_.color.classes;
       if (std::find(kept.begin(), kept.end(), b.label) != kept.end()) view.boxes.push_back(b);

@@ -18,10 +18,10 @@ Eigen::Vector3d unitVector(Rng& rng) {
 
 }  // namespace
 
-Pose moduleError(const Pose& body_to_depth, const CalibrationErrorOptions& o, Rng& rng) {
+Pose moduleError(const Pose& body_from_depth, const CalibrationErrorOptions& o, Rng& rng) {
   const Eigen::Vector3d axis = unitVector(rng), shift = unitVector(rng);
   const double angle = std::max(0.0, o.rotation_deg) * std::numbers::pi / 180.0;
-  const Eigen::Vector3d c = body_to_depth.translation();
+  const Eigen::Vector3d c = body_from_depth.translation();
   Pose error = Pose::Identity();
   error.linear() = Eigen::AngleAxisd(angle, axis).toRotationMatrix();
   error.translation() = c - error.linear() * c + std::max(0.0, o.translation) * shift;
@@ -34,9 +34,9 @@ SensorRig miscalibrated(const SensorRig& nominal, const CalibrationErrorOptions&
   if (!(options.translation > 0.0) && !(options.rotation_deg > 0.0)) return out;
   for (std::size_t i = 0; i < out.cameras.size(); ++i) {
     Rng rng = rng_for(static_cast<int>(i));
-    const Pose error = moduleError(out.cameras[i].body_to_depth, options, rng);
-    out.cameras[i].body_to_depth = error * out.cameras[i].body_to_depth;
-    out.cameras[i].body_to_color = error * out.cameras[i].body_to_color;
+    const Pose error = moduleError(out.cameras[i].body_from_depth, options, rng);
+    out.cameras[i].body_from_depth = error * out.cameras[i].body_from_depth;
+    out.cameras[i].body_from_color = error * out.cameras[i].body_from_color;
   }
   return out;
 }

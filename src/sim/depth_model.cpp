@@ -72,9 +72,9 @@ struct Solid {
   const SceneCylinder* cylinder = nullptr;
 };
 
-std::vector<Solid> solidsInView(const Scene& scene, const Pose& world_to_cam,
+std::vector<Solid> solidsInView(const Scene& scene, const Pose& world_from_cam,
                                 const PinholeCamera& cam) {
-  const Pose cam_from_world = world_to_cam.inverse();
+  const Pose cam_from_world = world_from_cam.inverse();
   std::vector<Solid> out;
   for (const SceneBox& b : scene.boxes) {
     const Window w = windowOf(b.box, cam_from_world, cam);
@@ -121,19 +121,19 @@ void edgeArtifacts(std::vector<double>& z, int width, int height, const DepthOpt
 
 }  // namespace
 
-DepthResult renderDepth(const Scene& scene, int num_actors, const Pose& world_to_cam,
+DepthResult renderDepth(const Scene& scene, int num_actors, const Pose& world_from_cam,
                         const PinholeCamera& cam, const DepthOptions& o, Rng& rng) {
   DepthResult result;
   result.pixels_per_actor.assign(std::max(0, num_actors), 0);
   if (!cam.valid()) return result;
   const int w = cam.width, h = cam.height;
-  const Eigen::Vector3d origin = world_to_cam.translation();
-  const Eigen::Matrix3d rot = world_to_cam.rotation();
+  const Eigen::Vector3d origin = world_from_cam.translation();
+  const Eigen::Matrix3d rot = world_from_cam.rotation();
   std::vector<double> a(w);
   for (int u = 0; u < w; ++u) a[u] = (u - cam.cx) / cam.fx;
   std::vector<double> z(static_cast<std::size_t>(w) * h, kInf);
   std::vector<std::int16_t> ids(z.size(), kStatic);
-  const std::vector<Solid> solids = solidsInView(scene, world_to_cam, cam);
+  const std::vector<Solid> solids = solidsInView(scene, world_from_cam, cam);
   const bool inside = scene.room.contains(origin);
   RowRays rays(w);
   for (int v = 0; v < h; ++v) {

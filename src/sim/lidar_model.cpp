@@ -57,11 +57,11 @@ Draw drawRay(const LidarOptions& o, Rng& rng) {
 
 // The sensor at one pose: its origin, rotation and the primitives worth testing.
 struct Viewpoint {
-  Viewpoint(const Scene& s, int actors, const Pose& world_to_lidar)
+  Viewpoint(const Scene& s, int actors, const Pose& world_from_lidar)
       : scene(s),
         num_actors(actors),
-        origin(world_to_lidar.translation()),
-        rot(world_to_lidar.rotation()),
+        origin(world_from_lidar.translation()),
+        rot(world_from_lidar.rotation()),
         cands(candidates(s, origin)) {}
   const Scene& scene;
   int num_actors;
@@ -131,13 +131,13 @@ Eigen::Vector3d lidarDirection(std::int64_t index, const LidarOptions& o) {
   return Pattern(o).direction(index);
 }
 
-LidarResult simulateLidar(const Scene& scene, int num_actors, const Pose& world_to_lidar,
+LidarResult simulateLidar(const Scene& scene, int num_actors, const Pose& world_from_lidar,
                           std::int64_t scan_index, const LidarOptions& o, Rng& rng) {
   LidarResult result;
   result.points_per_actor.assign(std::max(0, num_actors), 0);
   const int n = std::max(0, o.points);
   result.scan.points.reserve(n);
-  const Viewpoint view(scene, num_actors, world_to_lidar);
+  const Viewpoint view(scene, num_actors, world_from_lidar);
   const std::int64_t first = scan_index * static_cast<std::int64_t>(n);
   const Pattern pattern(o);
   for (int i = 0; i < n; ++i)
@@ -169,7 +169,7 @@ LidarResult simulateLidarSweep(const SweepAt& view_at, std::int64_t scan_index,
     const SweepView sv = view_at(t);
     result.points_per_actor.resize(
         std::max<std::size_t>(result.points_per_actor.size(), std::max(0, sv.num_actors)), 0);
-    const Viewpoint view(sv.scene, sv.num_actors, sv.world_to_lidar);
+    const Viewpoint view(sv.scene, sv.num_actors, sv.world_from_lidar);
     for (const int i : rays[s])
       if (castRay(view, pattern.direction(first + i), draws[i], o, result))
         result.scan.times.push_back(t);

@@ -10,12 +10,12 @@
 namespace lvdot::sim {
 
 double visibleFraction(const Scene& scene, int owner, const Cylinder& body,
-                       const Pose& world_to_cam, const PinholeCamera& camera) {
+                       const Pose& world_from_cam, const PinholeCamera& camera) {
   constexpr int kHeights = 6, kAngles = 5;
-  const Eigen::Vector3d eye = world_to_cam.translation();
+  const Eigen::Vector3d eye = world_from_cam.translation();
   const Eigen::Vector2d to_eye = eye.head<2>() - body.center;
   const double facing = std::atan2(to_eye.y(), to_eye.x());
-  const Pose cam_from_world = world_to_cam.inverse();
+  const Pose cam_from_world = world_from_cam.inverse();
   int visible = 0;
   for (int i = 0; i < kHeights; ++i) {
     const double z = body.z_min + (i + 0.5) / kHeights * (body.z_max - body.z_min);
@@ -80,10 +80,10 @@ double logistic(double x) {
 
 // The earlier near-oracle, unchanged draw for draw (its figures reproduce).
 Detections2D oracleDetections(const Scene& scene, const std::vector<ActorState>& actors,
-                              const Pose& world_to_cam, const PinholeCamera& cam,
+                              const Pose& world_from_cam, const PinholeCamera& cam,
                               const DetectorOptions& o, Rng& rng) {
   Detections2D out;
-  const Pose cam_from_world = world_to_cam.inverse();
+  const Pose cam_from_world = world_from_cam.inverse();
   for (int i = 0; i < static_cast<int>(actors.size()); ++i) {
     const ActorState& a = actors[i];
     if (a.cls != "person" || !a.is_cylinder) continue;
@@ -91,7 +91,7 @@ Detections2D oracleDetections(const Scene& scene, const std::vector<ActorState>&
     const double miss = rng.uniform(), score_noise = rng.uniform();
     const auto rect = cam.projectBox(a.box, cam_from_world);
     if (!rect || rect->height() < o.min_height_px) continue;
-    const double f = visibleFraction(scene, i, a.cylinder, world_to_cam, cam);
+    const double f = visibleFraction(scene, i, a.cylinder, world_from_cam, cam);
     if (f < o.min_visible || miss < o.miss_rate) continue;
     const Box2 box = jittered(*rect, o.jitter, cam, rng);
     if (!box.valid()) continue;
@@ -119,13 +119,13 @@ double detectionChance(const DetectorOptions& o, double height_px, double visibl
 // The frame's one false positive: on a person-like static object in view (picked by
 // `pick` in [0, 1)), else a person-shaped box anywhere (`place`: four uniforms).
 std::optional<Box2> falsePositive(const Scene& scene, const std::vector<Cylinder>& decoys,
-                                  const Pose& world_to_cam, const PinholeCamera& cam,
+                                  const Pose& world_from_cam, const PinholeCamera& cam,
                                   const DetectorOptions& o, double pick,
                                   const std::array<double, 4>& place) {
   std::vector<Box2> in_view;
   if (o.static_false_positives) {
     for (const Cylinder& c : decoys) {
-      const Silhouette s = visibleSilhouette(scene, c, world_to_cam, cam);
+      const Silhouette s = visibleSilhouette(scene, c, world_from_cam, cam);
       if (s.box && s.box->height() >= o.min_height_px) in_view.push_back(*s.box);
     }
   }
@@ -142,12 +142,12 @@ std::optional<Box2> falsePositive(const Scene& scene, const std::vector<Cylinder
 }  // namespace
 
 Detections2D detectPeople(const Scene& scene, const std::vector<ActorState>& actors,
-                          const std::vector<Cylinder>& decoys, const Pose& world_to_cam,
+                          const std::vector<Cylinder>& decoys, const Pose& world_from_cam,
                           const PinholeCamera& cam, const DetectorOptions& o, Rng& rng) {
   if (!cam.valid()) return {};
-  if (!o.realistic()) return oracleDetections(scene, actors, world_to_cam, cam, o, rng);
+  if (!o.realistic()) return oracleDetections(scene, actors, world_from_cam, cam, o, rng);
   Detections2D out;
-  const Pose cam_from_world = world_to_cam.inverse();
+  const Pose cam_from_world = world_from_cam.inverse();
   for (int i = 0; i < static_cast<int>(actors.size()); ++i) {
     const ActorState& a = actors[i];
     if (a.cls != "person" || !a.is_cylinder) continue;
@@ -158,7 +158,7 @@ Detections2D detectPeople(const Scene& scene, const std::vector<ActorState>& act
         cam_from_world * Eigen::Vector3d(a.cylinder.center.x(), a.cylinder.center.y(),
                                          0.5 * (a.cylinder.z_min + a.cylinder.z_max));
     if (centre.z() <= 0.0) continue;
-    const Silhouette s = visibleSilhouette(scene, a.cylinder, world_to_cam, cam);
+    const Silhouette s = visibleSilhouette(scene, a.cylinder, world_from_cam, cam);
     const auto whole = cam.projectBox(a.box, cam_from_world);
     const std::optional<Box2> rect = o.visible_part ? s.box : whole;
     if (!s.box || !rect || rect->height() < o.min_height_px) continue;
@@ -177,7 +177,7 @@ Detections2D detectPeople(const Scene& scene, const std::vector<ActorState>& act
   for (double& p : place) p = rng.uniform();
   const Corners corners = drawCorners(rng);
   if (fire < o.false_positive_rate) {
-    const auto fp = falsePositive(scene, decoys, world_to_cam, cam, o, pick, place);
+    const auto fp = falsePositive(scene, decoys, world_from_cam, cam, o, pick, place);
     if (fp) {
       const Box2 box = jittered(*fp, o.jitter, cam, corners);
       if (box.valid()) out.boxes.push_back({box, score, "person"});

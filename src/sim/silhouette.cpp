@@ -10,16 +10,16 @@ constexpr int kHeights = 24;  // 7 cm steps on a 1.7 m person: finer than the bo
 constexpr int kAngles = 13;
 }  // namespace
 
-Silhouette visibleSilhouette(const Scene& scene, const Cylinder& body, const Pose& world_to_cam,
+Silhouette visibleSilhouette(const Scene& scene, const Cylinder& body, const Pose& world_from_cam,
                              const PinholeCamera& cam) {
   Silhouette out;
-  const Eigen::Vector3d eye = world_to_cam.translation();
+  const Eigen::Vector3d eye = world_from_cam.translation();
   const Eigen::Vector2d to_eye = eye.head<2>() - body.center;
   const double d = to_eye.norm();
   if (!cam.valid() || !(d > body.radius) || !(body.z_max > body.z_min)) return out;
   const double facing = std::atan2(to_eye.y(), to_eye.x());
   const double tangent = std::acos(body.radius / d);  // the silhouette's edges
-  const Pose cam_from_world = world_to_cam.inverse();
+  const Pose cam_from_world = world_from_cam.inverse();
   double u0 = 1e300, v0 = 1e300, u1 = -1e300, v1 = -1e300;
   int visible_in_image = 0;
   for (int i = 0; i < kHeights; ++i) {

@@ -144,8 +144,8 @@ nlohmann::json cameras(const SensorRig& rig) {
   nlohmann::json out = nlohmann::json::array();
   for (const CameraRig& c : rig.cameras)
     out.push_back({{"name", c.name},
-                   {"body_to_depth", matrix(c.body_to_depth)},
-                   {"body_to_color", matrix(c.body_to_color)},
+                   {"body_from_depth", matrix(c.body_from_depth)},
+                   {"body_from_color", matrix(c.body_from_color)},
                    {"depth", camera(c.depth)},
                    {"color", camera(c.color)}});
   return out;
@@ -167,7 +167,7 @@ nlohmann::json simulationMeta(const World& world, const SensorRig& rig, const Si
       {"actors", actors(world)},
       {"robot", robot(world.robot)},
       {"options", options(o)},
-      {"rig", {{"body_to_lidar", matrix(rig.body_to_lidar)}, {"cameras", cameras(rig)}}},
+      {"rig", {{"body_from_lidar", matrix(rig.body_from_lidar)}, {"cameras", cameras(rig)}}},
   };
   // The mounts the sensors were rendered with, when they differ from the reported ones.
   if (true_rig) out["true_rig"] = {{"cameras", cameras(*true_rig)}};

@@ -146,13 +146,13 @@ LidarResult Simulator::lidarScan(std::int64_t index) const {
     const SweepAt view_at = [&](double dt) {
       const std::vector<ActorState> actors = world_.actorsAt(t + dt);
       return SweepView{world_.sceneOf(actors), static_cast<int>(actors.size()),
-                       world_.robotPose(t + dt) * rig_.body_to_lidar};
+                       world_.robotPose(t + dt) * rig_.body_from_lidar};
     };
     return simulateLidarSweep(view_at, index, options_.lidar, rng);
   }
   const std::vector<ActorState> actors = world_.actorsAt(t);
   return simulateLidar(world_.sceneOf(actors), static_cast<int>(actors.size()),
-                       world_.robotPose(t) * rig_.body_to_lidar, index, options_.lidar, rng);
+                       world_.robotPose(t) * rig_.body_from_lidar, index, options_.lidar, rng);
 }
 
 DepthResult Simulator::depthFrame(std::int64_t index, int camera) const {
@@ -160,8 +160,9 @@ DepthResult Simulator::depthFrame(std::int64_t index, int camera) const {
   const double t = timeOf(kDepth, index);
   const std::vector<ActorState> actors = world_.actorsAt(t);
   Rng rng = rngFor(kDepth, index, camera);
-  DepthResult r = renderDepth(world_.sceneOf(actors), static_cast<int>(actors.size()),
-                              world_.robotPose(t) * c.body_to_depth, c.depth, options_.depth, rng);
+  DepthResult r =
+      renderDepth(world_.sceneOf(actors), static_cast<int>(actors.size()),
+                  world_.robotPose(t) * c.body_from_depth, c.depth, options_.depth, rng);
   r.frame.camera = camera;
   return r;
 }
@@ -172,7 +173,7 @@ Detections2D Simulator::detections(std::int64_t index, int camera) const {
   const std::vector<ActorState> actors = world_.actorsAt(t);
   Rng rng = rngFor(kColor, index, camera);
   Detections2D d =
-      detectPeople(world_.sceneOf(actors), actors, decoys_, world_.robotPose(t) * c.body_to_color,
+      detectPeople(world_.sceneOf(actors), actors, decoys_, world_.robotPose(t) * c.body_from_color,
                    c.color, options_.color, rng);
   d.stamp = stampOf(kColor, index);
   d.camera = camera;

@@ -19,9 +19,9 @@ struct PinholeCamera {
   std::optional<Eigen::Vector2d> project(const Eigen::Vector3d& p_cam) const;
   // Point in the camera frame at pixel (u, v) and depth z (metres along the optical axis).
   Eigen::Vector3d backProject(double u, double v, double z) const;
-  // Image rectangle of a world box seen from `world_to_cam`, clipped to the image; none
+  // Image rectangle of a world box seen from `cam_from_world`, clipped to the image; none
   // when the box lies wholly behind the camera or outside the image.
-  std::optional<Box2> projectBox(const Box3& box_world, const Pose& world_to_cam) const;
+  std::optional<Box2> projectBox(const Box3& box_world, const Pose& cam_from_world) const;
   bool inImage(double u, double v) const { return u >= 0 && v >= 0 && u < width && v < height; }
 };
 

@@ -1,5 +1,6 @@
 #pragma once
 // Rigid poses and a time-indexed buffer that interpolates the body pose at a sensor stamp.
+// Transforms are named a_from_b: p_a = a_from_b * p_b (docs/design.md, "Poses").
 #include <Eigen/Geometry>
 #include <deque>
 #include <optional>

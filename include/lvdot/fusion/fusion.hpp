@@ -48,7 +48,7 @@ struct FusionConfig {
 // One color camera's newest 2D boxes, with its pose at their stamp.
 struct CameraView {
   PinholeCamera camera;
-  Pose world_to_camera = Pose::Identity();
+  Pose camera_from_world = Pose::Identity();
   std::vector<Detection2D> boxes;  // person boxes (the dynamic classes)
 };
 

@@ -25,6 +25,6 @@ SensorRig miscalibrated(const SensorRig& nominal, const CalibrationErrorOptions&
 
 // One module's error: a rotation about the depth sensor's origin, then a shift, both in
 // the body frame; applied to both sensors of the module.
-Pose moduleError(const Pose& body_to_depth, const CalibrationErrorOptions& options, Rng& rng);
+Pose moduleError(const Pose& body_from_depth, const CalibrationErrorOptions& options, Rng& rng);
 
 }  // namespace lvdot::sim

@@ -33,9 +33,9 @@ struct DepthResult {
   std::vector<int> pixels_per_actor;  // valid pixels on each actor (scene owner index)
 };
 
-// Renders the scene from `world_to_cam` (optical frame: x right, y down, z forward).
+// Renders the scene from `world_from_cam` (optical frame: x right, y down, z forward).
 // Analytic room planes everywhere, solids only inside their projected rectangles.
-DepthResult renderDepth(const Scene& scene, int num_actors, const Pose& world_to_cam,
+DepthResult renderDepth(const Scene& scene, int num_actors, const Pose& world_from_cam,
                         const PinholeCamera& camera, const DepthOptions& options, Rng& rng);
 
 }  // namespace lvdot::sim

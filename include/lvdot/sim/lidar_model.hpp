@@ -38,15 +38,15 @@ struct LidarResult {
 // angle, so no direction is sampled twice and coverage fills in scan after scan.
 Eigen::Vector3d lidarDirection(std::int64_t index, const LidarOptions& options);
 
-// One scan from `world_to_lidar` (the LiDAR's pose in the world: p_world = pose·p_lidar).
-LidarResult simulateLidar(const Scene& scene, int num_actors, const Pose& world_to_lidar,
+// One scan from `world_from_lidar` (the LiDAR's pose in the world: p_world = pose·p_lidar).
+LidarResult simulateLidar(const Scene& scene, int num_actors, const Pose& world_from_lidar,
                           std::int64_t scan_index, const LidarOptions& options, Rng& rng);
 
 // What the sensor sees at one instant of a sweep.
 struct SweepView {
   Scene scene;
   int num_actors = 0;
-  Pose world_to_lidar = Pose::Identity();
+  Pose world_from_lidar = Pose::Identity();
 };
 // The view `t` seconds after the sweep's start.
 using SweepAt = std::function<SweepView(double t)>;

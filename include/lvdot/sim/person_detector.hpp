@@ -57,7 +57,7 @@ struct DetectorOptions {
 // angles) that are inside the image and not hidden by anything else (the near-oracle's
 // visibility; the honest detector uses visibleSilhouette).
 double visibleFraction(const Scene& scene, int owner, const Cylinder& body,
-                       const Pose& world_to_cam, const PinholeCamera& camera);
+                       const Pose& world_from_cam, const PinholeCamera& camera);
 
 // The static objects of `world` a person detector may take for a person: cylinders up to
 // 0.4 m in radius and at least 1.2 m tall (pillars), cut at `decoy_height`. Static boxes
@@ -68,7 +68,7 @@ std::vector<Cylinder> personLikeStatics(const World& world, double decoy_height)
 // Detections for one color frame; `scene` owners index `actors`, `decoys` are
 // personLikeStatics. Stamp left at 0.
 Detections2D detectPeople(const Scene& scene, const std::vector<ActorState>& actors,
-                          const std::vector<Cylinder>& decoys, const Pose& world_to_cam,
+                          const std::vector<Cylinder>& decoys, const Pose& world_from_cam,
                           const PinholeCamera& camera, const DetectorOptions& options, Rng& rng);
 
 }  // namespace lvdot::sim

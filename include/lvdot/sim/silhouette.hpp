@@ -21,7 +21,7 @@ struct Silhouette {
 
 // `body` need not be in `scene` (a pillar's lower part, say): what counts is that no solid
 // of the scene lies in front of its surface.
-Silhouette visibleSilhouette(const Scene& scene, const Cylinder& body, const Pose& world_to_cam,
+Silhouette visibleSilhouette(const Scene& scene, const Cylinder& body, const Pose& world_from_cam,
                              const PinholeCamera& camera);
 
 }  // namespace lvdot::sim

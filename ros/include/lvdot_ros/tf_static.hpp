@@ -34,7 +34,7 @@ class StaticTransforms {
   // Throws ConversionError (naming `topic`) for a transform with an empty frame, a
   // non-finite translation or a zero quaternion; the transforms before it are kept.
   void add(const msg::TFMessage& message, const std::string& topic = "/tf_static");
-  void add(const std::string& parent, const std::string& child, const Pose& parent_to_child);
+  void add(const std::string& parent, const std::string& child, const Pose& parent_from_child);
 
   // The pose of `frame` in `base` (p_base = T · p_frame), composed along the tree through
   // their common ancestor; none when they are not connected. Identity when equal.
