@@ -3,79 +3,12 @@
 #include <algorithm>
 #include <cmath>
 #include <cstdint>
-#include <numeric>
 
-#include "lvdot/core/voxel_hash.hpp"
+#include "lvdot/core/cell_grid.hpp"
 
 namespace lvdot {
 
 namespace {
-
-// Points bucketed by voxel of side ε: cell c holds order[start[c] .. start[c + 1]), and
-// its occupied neighbour cells (itself included) are listed once, so a query costs no
-// hash look-ups.
-class CellIndex {
- public:
-  CellIndex(const Cloud& points, float cell) : points_(points) {
-    const float inv = 1.0f / cell;
-    const std::size_t n = points.size();
-    VoxelHash hash(n);
-    std::vector<Eigen::Vector3i> coords;
-    std::vector<int> counts;
-    cell_of_.resize(n);
-    for (std::size_t i = 0; i < n; ++i) {
-      const Eigen::Vector3i v = voxelOf(points[i], inv);
-      const int next = static_cast<int>(counts.size());
-      const int id = hash.insert(voxelKey(v.x(), v.y(), v.z()), next);
-      if (id == next) {
-        counts.push_back(0);
-        coords.push_back(v);
-      }
-      ++counts[id];
-      cell_of_[i] = id;
-    }
-    start_.assign(counts.size() + 1, 0);
-    std::partial_sum(counts.begin(), counts.end(), start_.begin() + 1);
-    order_.resize(n);
-    std::vector<int> fill(start_.begin(), start_.end() - 1);
-    for (std::size_t i = 0; i < n; ++i) order_[fill[cell_of_[i]]++] = static_cast<int>(i);
-    sorted_.resize(n);
-    for (std::size_t k = 0; k < n; ++k) sorted_[k] = points[order_[k]];
-    listNeighbourCells(hash, coords);
-  }
-
-  // Indices of the points within `radius` of point i (itself included).
-  void neighbours(int i, float radius_sq, std::vector<int>& out) const {
-    out.clear();
-    const Point& p = points_[i];
-    const int c = cell_of_[i];
-    for (int k = nb_start_[c]; k < nb_start_[c + 1]; ++k) {
-      const int cell = nb_cells_[k];
-      for (int m = start_[cell]; m < start_[cell + 1]; ++m)
-        if ((sorted_[m] - p).squaredNorm() <= radius_sq) out.push_back(order_[m]);
-    }
-  }
-
- private:
-  void listNeighbourCells(const VoxelHash& hash, const std::vector<Eigen::Vector3i>& coords) {
-    nb_start_.assign(coords.size() + 1, 0);
-    nb_cells_.reserve(coords.size() * 9);
-    for (std::size_t c = 0; c < coords.size(); ++c) {
-      const Eigen::Vector3i& v = coords[c];
-      for (int dx = -1; dx <= 1; ++dx)
-        for (int dy = -1; dy <= 1; ++dy)
-          for (int dz = -1; dz <= 1; ++dz) {
-            const int id = hash.find(voxelKey(v.x() + dx, v.y() + dy, v.z() + dz));
-            if (id >= 0) nb_cells_.push_back(id);
-          }
-      nb_start_[c + 1] = static_cast<int>(nb_cells_.size());
-    }
-  }
-
-  const Cloud& points_;
-  Cloud sorted_;  // points in cell order, for contiguous scans
-  std::vector<int> cell_of_, start_, order_, nb_start_, nb_cells_;
-};
 
 // Neighbours that make point p a core point.
 std::size_t requiredNeighbours(const Point& p, const DbscanConfig& c) {
@@ -89,43 +22,91 @@ std::size_t requiredNeighbours(const Point& p, const DbscanConfig& c) {
   return std::max(floor, static_cast<std::size_t>(std::ceil(scaled)));
 }
 
+// Squared distances as Eigen's squaredNorm sums them, x² + (y² + z²), so that a pair at
+// the radius falls on the same side as it always did.
+struct Coords {
+  const float *x, *y, *z;
+  float distanceSq(int m, float px, float py, float pz) const {
+    const float dx = x[m] - px, dy = y[m] - py, dz = z[m] - pz;
+    return dx * dx + (dy * dy + dz * dz);
+  }
+};
+
+// Whether the point at sorted position k has at least `need` points within the radius
+// (itself included); stops counting once it has.
+bool isCore(const CellGrid& grid, const Coords& c, int k, int cell, float radius_sq,
+            std::size_t need) {
+  const float px = c.x[k], py = c.y[k], pz = c.z[k];
+  const int* ranges = grid.neighbourRanges(cell);
+  std::size_t count = 0;
+  for (int j = 0; j < 9; ++j) {
+    const int end = grid.cellBegin(ranges[2 * j + 1]);
+    for (int m = grid.cellBegin(ranges[2 * j]); m < end; ++m)
+      count += c.distanceSq(m, px, py, pz) <= radius_sq;  // branch-free: vectorises
+    if (count >= need) return true;
+  }
+  return false;
+}
+
 }  // namespace
 
+// The labels of the classic breadth-first DBSCAN, computed in two passes: which points are
+// core (a count that stops early), then clusters grown from core points in input order. A
+// border point takes the first cluster that reaches it, the lowest-numbered one.
 std::vector<int> dbscan(const Cloud& points, const DbscanConfig& config) {
-  constexpr int kUnvisited = -2, kNoise = -1;
-  std::vector<int> labels(points.size(), kUnvisited);
+  constexpr int kNoise = -1;
+  const int n = static_cast<int>(points.size());
   if (points.empty() || !(config.radius > 0.0)) return std::vector<int>(points.size(), kNoise);
   const float radius = static_cast<float>(config.radius);
-  const CellIndex index(points, radius);
   const float radius_sq = radius * radius;
+  thread_local CellGrid grid;  // scratch kept between calls (see voxelDownsample)
+  grid.build(points, radius);
+  const Coords coords{grid.xs().data(), grid.ys().data(), grid.zs().data()};
+  const std::vector<int>& order = grid.order();
 
+  // Everything below is indexed by sorted position.
+  std::vector<int> cell_of(points.size()), rank(points.size());
+  for (int c = 0; c < grid.cellCount(); ++c)
+    for (int k = grid.cellBegin(c); k < grid.cellBegin(c + 1); ++k) cell_of[k] = c;
+  std::vector<unsigned char> core(points.size());
+  for (int k = 0; k < n; ++k) {
+    rank[order[k]] = k;
+    core[k] = isCore(grid, coords, k, cell_of[k], radius_sq,
+                     requiredNeighbours(points[order[k]], config));
+  }
+
+  // Cells whose points all have a label are skipped whole: in a grown cluster most are.
+  std::vector<int> sorted_labels(points.size(), kNoise), queue, unlabelled(grid.cellCount());
+  for (int c = 0; c < grid.cellCount(); ++c)
+    unlabelled[c] = grid.cellBegin(c + 1) - grid.cellBegin(c);
+  queue.reserve(points.size());
   int cluster = 0;
-  std::vector<int> seeds, found;
-  for (int i = 0; i < static_cast<int>(points.size()); ++i) {
-    if (labels[i] != kUnvisited) continue;
-    index.neighbours(i, radius_sq, found);
-    if (found.size() < requiredNeighbours(points[i], config)) {
-      labels[i] = kNoise;
-      continue;
-    }
-    // Grow the cluster breadth-first; a point is queued at most once.
-    labels[i] = cluster;
-    seeds.assign(1, i);
-    for (std::size_t s = 0; s < seeds.size(); ++s) {
-      index.neighbours(seeds[s], radius_sq, found);
-      if (found.size() < requiredNeighbours(points[seeds[s]], config))
-        continue;  // a border point: it does not extend the cluster
-      for (const int j : found) {
-        if (labels[j] == kUnvisited) {
-          labels[j] = cluster;
-          seeds.push_back(j);
-        } else if (labels[j] == kNoise) {
-          labels[j] = cluster;  // border point seen earlier as noise
+  for (int i = 0; i < n; ++i) {
+    const int seed = rank[i];
+    if (!core[seed] || sorted_labels[seed] != kNoise) continue;
+    sorted_labels[seed] = cluster;
+    --unlabelled[cell_of[seed]];
+    queue.assign(1, seed);
+    for (std::size_t q = 0; q < queue.size(); ++q) {
+      const int k = queue[q];
+      const float px = coords.x[k], py = coords.y[k], pz = coords.z[k];
+      const int* ranges = grid.neighbourRanges(cell_of[k]);
+      for (int j = 0; j < 9; ++j)
+        for (int c = ranges[2 * j]; c < ranges[2 * j + 1]; ++c) {
+          if (unlabelled[c] == 0) continue;
+          for (int m = grid.cellBegin(c); m < grid.cellBegin(c + 1); ++m) {
+            if (sorted_labels[m] != kNoise || coords.distanceSq(m, px, py, pz) > radius_sq)
+              continue;
+            sorted_labels[m] = cluster;  // a core point grows the cluster, a border one not
+            --unlabelled[c];
+            if (core[m]) queue.push_back(m);
+          }
         }
-      }
     }
     ++cluster;
   }
+  std::vector<int> labels(points.size());
+  for (int k = 0; k < n; ++k) labels[order[k]] = sorted_labels[k];
   return labels;
 }
 

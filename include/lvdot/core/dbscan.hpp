@@ -1,5 +1,5 @@
 #pragma once
-// DBSCAN clustering with a voxel-hash neighbour search: O(N·k) for k neighbours per point.
+// DBSCAN clustering over a sorted cell grid (CellGrid): O(N·k) for k neighbours per point.
 #include <vector>
 
 #include "lvdot/core/cloud.hpp"
