@@ -29,16 +29,44 @@ bool lineThrough(const Point& a, const Point& b, Line& line) {
   return true;
 }
 
-double distanceTo(const Line& line, const Point& p) {
-  return std::abs(line.normal.dot(Eigen::Vector2d(p.x(), p.y()) - line.point));
+// The bird's-eye points in double, as the line tests take them, in two flat arrays: the
+// RANSAC trials' inlier counts then vectorise.
+struct BirdsEye {
+  std::vector<double> x, y;
+  explicit BirdsEye(const Cloud& points) {
+    x.reserve(points.size());
+    y.reserve(points.size());
+    for (const Point& p : points) {
+      x.push_back(p.x());
+      y.push_back(p.y());
+    }
+  }
+  std::size_t size() const { return x.size(); }
+};
+
+double distanceTo(const Line& line, double x, double y) {
+  return std::abs(line.normal.x() * (x - line.point.x()) + line.normal.y() * (y - line.point.y()));
+}
+
+std::size_t inlierCount(const Line& line, const BirdsEye& points, double inlier_distance) {
+  // distanceTo spelled out on plain scalars, counted in a double (exact below 2^53): SSE2
+  // has no vector conversion of a double comparison to a 64-bit integer.
+  const double nx = line.normal.x(), ny = line.normal.y();
+  const double px = line.point.x(), py = line.point.y();
+  const double *xs = points.x.data(), *ys = points.y.data();
+  double inliers = 0.0;
+  for (std::size_t k = 0; k < points.size(); ++k)
+    inliers += std::abs(nx * (xs[k] - px) + ny * (ys[k] - py)) <= inlier_distance ? 1.0 : 0.0;
+  return static_cast<std::size_t>(inliers);
 }
 
 // The extent of the inliers along the line.
-double spanAlong(const Line& line, const Cloud& points, double inlier_distance) {
+double spanAlong(const Line& line, const BirdsEye& points, double inlier_distance) {
   double lo = std::numeric_limits<double>::infinity(), hi = -lo;
-  for (const Point& p : points) {
-    if (distanceTo(line, p) > inlier_distance) continue;
-    const double s = line.direction.dot(Eigen::Vector2d(p.x(), p.y()) - line.point);
+  for (std::size_t k = 0; k < points.size(); ++k) {
+    if (distanceTo(line, points.x[k], points.y[k]) > inlier_distance) continue;
+    const double s = line.direction.x() * (points.x[k] - line.point.x()) +
+                     line.direction.y() * (points.y[k] - line.point.y());
     lo = std::min(lo, s);
     hi = std::max(hi, s);
   }
@@ -46,8 +74,8 @@ double spanAlong(const Line& line, const Cloud& points, double inlier_distance) 
 }
 
 // The best-supported wall of `points`, if one holds enough of them over enough length.
-bool findWall(const Cloud& points, std::size_t cluster_size, const WallStripConfig& config,
-              Line& wall) {
+bool findWall(const Cloud& points, const BirdsEye& birds_eye, std::size_t cluster_size,
+              const WallStripConfig& config, Line& wall) {
   if (points.size() < 2) return false;
   Rng rng(points.size());  // deterministic: the same cluster gives the same walls
   const int last = static_cast<int>(points.size()) - 1;
@@ -60,15 +88,14 @@ bool findWall(const Cloud& points, std::size_t cluster_size, const WallStripConf
     if (!lineThrough(points[static_cast<std::size_t>(i)], points[static_cast<std::size_t>(j)],
                      line))
       continue;
-    std::size_t inliers = 0;
-    for (const Point& p : points) inliers += distanceTo(line, p) <= config.inlier_distance;
+    const std::size_t inliers = inlierCount(line, birds_eye, config.inlier_distance);
     if (inliers > best) {
       best = inliers;
       wall = line;
     }
   }
   return static_cast<double>(best) >= config.min_fraction * static_cast<double>(cluster_size) &&
-         spanAlong(wall, points, config.inlier_distance) >= config.min_length;
+         spanAlong(wall, birds_eye, config.inlier_distance) >= config.min_length;
 }
 
 }  // namespace
@@ -77,12 +104,14 @@ Cloud stripWalls(const Cloud& cluster, const WallStripConfig& config) {
   Cloud rest = cluster;
   if (!config.enabled) return rest;
   for (int plane = 0; plane < config.max_planes; ++plane) {
+    const BirdsEye birds_eye(rest);
     Line wall;
-    if (!findWall(rest, cluster.size(), config, wall)) break;
+    if (!findWall(rest, birds_eye, cluster.size(), config, wall)) break;
     Cloud kept;
     kept.reserve(rest.size());
-    for (const Point& p : rest)
-      if (distanceTo(wall, p) > config.inlier_distance) kept.push_back(p);
+    for (std::size_t k = 0; k < rest.size(); ++k)
+      if (distanceTo(wall, birds_eye.x[k], birds_eye.y[k]) > config.inlier_distance)
+        kept.push_back(rest[k]);
     rest = std::move(kept);
   }
   return rest;
