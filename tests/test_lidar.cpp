@@ -63,6 +63,26 @@ TEST(Lidar, ThinningKeepsNearPointsMoreOftenAndIsSeeded) {
             thinByDistance(near, {0, 0, 0}, 6, c).size());
 }
 
+TEST(Lidar, ThinningKeepsExactlyThePointsWhoseDrawIsBelowExp) {
+  // The filter compares most draws with bounds on exp, not exp itself: the same points as
+  // u < exp(-d / sigma²) must be kept, near (y <= 1, the bounds) and far (y > 1, exp).
+  Rng place(4);
+  Cloud points;
+  for (int i = 0; i < 20000; ++i)
+    points.emplace_back(static_cast<float>(place.uniform(-30, 30)),
+                        static_cast<float>(place.uniform(-30, 30)),
+                        static_cast<float>(place.uniform(0, 2)));
+  for (const double sigma : {6.0, 3.0}) {
+    Rng draws(8), reference_draws(8);
+    const double inv_sigma_sq = 1.0 / (sigma * sigma);
+    Cloud expected;
+    for (const Point& p : points)
+      if (reference_draws.uniform() < std::exp(-static_cast<double>(p.norm()) * inv_sigma_sq))
+        expected.push_back(p);
+    EXPECT_EQ(thinByDistance(points, {0, 0, 0}, sigma, draws), expected) << "sigma " << sigma;
+  }
+}
+
 TEST(Lidar, WholeBoxOfAHalfSeenPersonReachesFloorAndFullDepth) {
   // A 0.5 m wide, 1.7 m tall person 4 m ahead; the LiDAR saw 0.8–1.65 m of the near half.
   const Cloud pts = halfCylinder({4, 0}, 0.25, 0.8, 1.65, 10, 12);
