@@ -2,6 +2,8 @@
 
 #include <algorithm>
 #include <cmath>
+#include <cstdint>
+#include <vector>
 
 #include "lvdot/core/voxel_hash.hpp"
 
@@ -13,25 +15,38 @@ Cloud voxelDownsample(const Cloud& cloud, double voxel_size) {
   // Per-thread scratch kept between calls: fresh pages for the table and sums cost more
   // than the filtering itself. Results depend only on the arguments.
   thread_local VoxelHash hash;
-  thread_local std::vector<Eigen::Vector3f> sums;  // float: a voxel holds few points
-  thread_local std::vector<int> counts;
-  hash.reset(cloud.size());
-  sums.clear();
-  counts.clear();
-  for (const Point& p : cloud) {
+  // Sum and count side by side, for one cache miss per point in a large cloud.
+  struct Voxel {
+    Eigen::Vector3f sum;  // float: a voxel holds few points
+    int count;
+  };
+  thread_local std::vector<Voxel> voxels;
+  thread_local std::vector<std::uint64_t> keys;
+  thread_local std::vector<int> kept;  // indices of the finite points
+  keys.clear();
+  kept.clear();
+  for (std::size_t i = 0; i < cloud.size(); ++i) {
+    const Point& p = cloud[i];
     if (!p.allFinite()) continue;  // one NaN would poison its voxel's centroid
     const Eigen::Vector3i v = voxelOf(p, inv);
-    const int next = static_cast<int>(sums.size());
-    const int id = hash.insert(voxelKey(v.x(), v.y(), v.z()), next);
-    if (id == next) {
-      sums.emplace_back(Eigen::Vector3f::Zero());
-      counts.push_back(0);
-    }
-    sums[id] += p;
-    ++counts[id];
+    keys.push_back(voxelKey(v.x(), v.y(), v.z()));
+    kept.push_back(static_cast<int>(i));
   }
-  Cloud out(sums.size());
-  for (std::size_t i = 0; i < sums.size(); ++i) out[i] = sums[i] / static_cast<float>(counts[i]);
+  hash.reset(cloud.size());
+  voxels.clear();
+  constexpr std::size_t kAhead = 16;  // look-ups in flight
+  for (std::size_t k = 0; k < keys.size(); ++k) {
+    if (k + kAhead < keys.size()) hash.prefetch(keys[k + kAhead]);
+    const int next = static_cast<int>(voxels.size());
+    const int id = hash.insert(keys[k], next);
+    if (id == next) voxels.push_back({Eigen::Vector3f::Zero(), 0});
+    Voxel& voxel = voxels[static_cast<std::size_t>(id)];
+    voxel.sum += cloud[static_cast<std::size_t>(kept[k])];
+    ++voxel.count;
+  }
+  Cloud out(voxels.size());
+  for (std::size_t i = 0; i < voxels.size(); ++i)
+    out[i] = voxels[i].sum / static_cast<float>(voxels[i].count);
   return out;
 }
 

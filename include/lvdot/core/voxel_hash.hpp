@@ -31,26 +31,55 @@ inline Eigen::Vector3i voxelOf(const Eigen::Vector3f& p, float inv_cell) {
 }
 
 // Maps keys to values; `find` returns -1 for an absent key. Capacity is fixed at
-// construction (at least twice the expected number of keys) so it never rehashes.
+// construction (at least twice the expected number of keys) so it never rehashes. The
+// look-ups are inline: a filter makes one per point.
 class VoxelHash {
  public:
   explicit VoxelHash(std::size_t expected_keys = 0);
   // Empties the table for up to `expected_keys` keys, keeping its memory when it is large
   // enough (fresh pages cost a fault each, which dominated small clouds' filter time).
   void reset(std::size_t expected_keys);
-  // Value stored for `key`, inserting `value` first if the key is new.
-  int insert(std::uint64_t key, int value);
-  int find(std::uint64_t key) const;
+  // Value stored for `key`, inserting `value` first if the key is new (-1 when full).
+  int insert(std::uint64_t key, int value) {
+    std::size_t i = slot(key);
+    while (slots_[i].key != kEmpty) {
+      if (slots_[i].key == key) return slots_[i].value;
+      i = (i + 1) & mask_;
+    }
+    if (2 * (size_ + 1) > slots_.size()) return -1;  // full: the caller sized it wrong
+    slots_[i] = Slot{key, value};
+    ++size_;
+    return value;
+  }
+  // Starts loading the slot of `key`: a table larger than the cache misses on every
+  // look-up, and the look-ups of a loop overlap only when issued ahead.
+  void prefetch(std::uint64_t key) const { __builtin_prefetch(&slots_[slot(key)]); }
+  int find(std::uint64_t key) const {
+    std::size_t i = slot(key);
+    while (slots_[i].key != kEmpty) {
+      if (slots_[i].key == key) return slots_[i].value;
+      i = (i + 1) & mask_;
+    }
+    return -1;
+  }
   std::size_t size() const { return size_; }
 
  private:
-  std::size_t slot(std::uint64_t key) const;
-  std::vector<std::uint64_t> keys_;
-  std::vector<int> values_;
+  static constexpr std::uint64_t kEmpty = ~0ULL;
+  // Key and value side by side: a look-up in a table larger than the cache misses once,
+  // not twice.
+  struct Slot {
+    std::uint64_t key = kEmpty;
+    int value = -1;
+  };
+  // Fibonacci hashing: the top bits of the product depend on every bit of the key.
+  std::size_t slot(std::uint64_t key) const {
+    return static_cast<std::size_t>((key * 0x9E3779B97F4A7C15ULL) >> shift_);
+  }
+  std::vector<Slot> slots_;
   std::size_t mask_ = 0;
   int shift_ = 60;
   std::size_t size_ = 0;
-  static constexpr std::uint64_t kEmpty = ~0ULL;
 };
 
 }  // namespace lvdot
