@@ -116,8 +116,9 @@ void CellGrid::listNeighbourRanges() {
       while (from < cells && cell_keys_[static_cast<std::size_t>(from)] < first) ++from;
       int to = from;
       while (to < cells && cell_keys_[static_cast<std::size_t>(to)] <= last) ++to;
-      out[2 * j] = from;
-      out[2 * j + 1] = to;
+      const int at = (j + 5) % 9;  // the cell's own column (j = 4) first: counts stop sooner
+      out[2 * at] = from;
+      out[2 * at + 1] = to;
     }
   }
 }

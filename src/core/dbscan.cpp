@@ -1,6 +1,7 @@
 #include "lvdot/core/dbscan.hpp"
 
 #include <algorithm>
+#include <bit>
 #include <cmath>
 #include <cstdint>
 
@@ -75,7 +76,7 @@ std::vector<int> dbscan(const Cloud& points, const DbscanConfig& config) {
                      requiredNeighbours(points[order[k]], config));
   }
 
-  // Cells whose points all have a label are skipped whole: in a grown cluster most are.
+  // Columns whose points all have a label are skipped whole: in a grown cluster most are.
   std::vector<int> sorted_labels(points.size(), kNoise), queue, unlabelled(grid.cellCount());
   for (int c = 0; c < grid.cellCount(); ++c)
     unlabelled[c] = grid.cellBegin(c + 1) - grid.cellBegin(c);
@@ -91,17 +92,30 @@ std::vector<int> dbscan(const Cloud& points, const DbscanConfig& config) {
       const int k = queue[q];
       const float px = coords.x[k], py = coords.y[k], pz = coords.z[k];
       const int* ranges = grid.neighbourRanges(cell_of[k]);
-      for (int j = 0; j < 9; ++j)
-        for (int c = ranges[2 * j]; c < ranges[2 * j + 1]; ++c) {
-          if (unlabelled[c] == 0) continue;
-          for (int m = grid.cellBegin(c); m < grid.cellBegin(c + 1); ++m) {
-            if (sorted_labels[m] != kNoise || coords.distanceSq(m, px, py, pz) > radius_sq)
-              continue;
+      for (int j = 0; j < 9; ++j) {
+        bool open = false;
+        for (int c = ranges[2 * j]; c < ranges[2 * j + 1]; ++c) open |= unlabelled[c] > 0;
+        if (!open) continue;
+        const int end = grid.cellBegin(ranges[2 * j + 1]);
+        // The column's unlabelled points within the radius as a bit mask, without a branch
+        // per point (which point is near is not a pattern a predictor learns).
+        for (int base = grid.cellBegin(ranges[2 * j]); base < end; base += 64) {
+          const int count = std::min(64, end - base);
+          std::uint64_t hits = 0;
+          for (int t = 0; t < count; ++t) {
+            const int m = base + t;
+            const bool hit =
+                (sorted_labels[m] == kNoise) & (coords.distanceSq(m, px, py, pz) <= radius_sq);
+            hits |= std::uint64_t{hit} << t;
+          }
+          for (; hits != 0; hits &= hits - 1) {
+            const int m = base + std::countr_zero(hits);
             sorted_labels[m] = cluster;  // a core point grows the cluster, a border one not
-            --unlabelled[c];
+            --unlabelled[cell_of[m]];
             if (core[m]) queue.push_back(m);
           }
         }
+      }
     }
     ++cluster;
   }

@@ -27,8 +27,9 @@ class CellGrid {
   const std::vector<float>& ys() const { return y_; }
   const std::vector<float>& zs() const { return z_; }
   // The 3 x 3 x 3 cells around cell c (itself included) as 9 ranges of cells [begin, end),
-  // pairs at neighbourRanges(c)[0 .. 17]; empty ranges have begin == end. Their points are
-  // the sorted positions [cellBegin(begin), cellBegin(end)).
+  // one a column, its own column first: pairs at neighbourRanges(c)[0 .. 17]; empty ranges
+  // have begin == end. Their points are the sorted positions [cellBegin(begin),
+  // cellBegin(end)).
   const int* neighbourRanges(int c) const { return &ranges_[static_cast<std::size_t>(c) * 18]; }
 
  private:
