@@ -32,7 +32,9 @@ Cloud voxelDownsample(const Cloud& cloud, double voxel_size) {
     keys.push_back(voxelKey(v.x(), v.y(), v.z()));
     kept.push_back(static_cast<int>(i));
   }
-  hash.reset(cloud.size());
+  // Sized for a guess of the voxels, not for the points: it grows when needed, and a table
+  // for 110,000 points would be 16 times the 7,800 voxels they fill.
+  hash.reset(std::min<std::size_t>(cloud.size(), 4096));
   voxels.clear();
   constexpr std::size_t kAhead = 16;  // look-ups in flight
   for (std::size_t k = 0; k < keys.size(); ++k) {

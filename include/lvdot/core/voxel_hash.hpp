@@ -30,23 +30,30 @@ inline Eigen::Vector3i voxelOf(const Eigen::Vector3f& p, float inv_cell) {
                          floorToInt(p.z() * inv_cell));
 }
 
-// Maps keys to values; `find` returns -1 for an absent key. Capacity is fixed at
-// construction (at least twice the expected number of keys) so it never rehashes. The
-// look-ups are inline: a filter makes one per point.
+// Maps keys to values; `find` returns -1 for an absent key. The table starts sized for
+// the expected number of keys and doubles when it is half full: a voxel filter expects few
+// voxels for many points (110,000 points of a 262k-ray scan fill 7,800 voxels), and a
+// table sized by the points outgrew the cache. The look-ups are inline: a filter makes
+// one per point.
 class VoxelHash {
  public:
   explicit VoxelHash(std::size_t expected_keys = 0);
-  // Empties the table for up to `expected_keys` keys, keeping its memory when it is large
-  // enough (fresh pages cost a fault each, which dominated small clouds' filter time).
+  // Empties the table for `expected_keys` keys before it grows, keeping its memory when it
+  // is large enough (fresh pages cost a fault each, which dominated small clouds' filter
+  // time).
   void reset(std::size_t expected_keys);
-  // Value stored for `key`, inserting `value` first if the key is new (-1 when full).
+  // Value stored for `key`, inserting `value` first if the key is new.
   int insert(std::uint64_t key, int value) {
     std::size_t i = slot(key);
     while (slots_[i].key != kEmpty) {
       if (slots_[i].key == key) return slots_[i].value;
       i = (i + 1) & mask_;
     }
-    if (2 * (size_ + 1) > slots_.size()) return -1;  // full: the caller sized it wrong
+    if (2 * (size_ + 1) > slots_.size()) {
+      grow();
+      i = slot(key);
+      while (slots_[i].key != kEmpty) i = (i + 1) & mask_;
+    }
     slots_[i] = Slot{key, value};
     ++size_;
     return value;
@@ -76,6 +83,8 @@ class VoxelHash {
   std::size_t slot(std::uint64_t key) const {
     return static_cast<std::size_t>((key * 0x9E3779B97F4A7C15ULL) >> shift_);
   }
+  void resize(std::size_t capacity);  // empty, `capacity` a power of two
+  void grow();                        // twice the capacity, keys kept
   std::vector<Slot> slots_;
   std::size_t mask_ = 0;
   int shift_ = 60;
