@@ -5,6 +5,7 @@
 #include "lvdot/core/dbscan.hpp"
 #include "lvdot/core/rng.hpp"
 #include "lvdot/core/voxel_filter.hpp"
+#include "lvdot/core/voxel_hash.hpp"
 #include "random_fixtures.hpp"
 
 using namespace lvdot;
@@ -117,4 +118,15 @@ TEST(Clustering, NonFiniteAndAbsurdPointsAreHarmless) {
   const Cloud down = voxelDownsample(pts, 0.1);
   for (const Point& p : down) EXPECT_TRUE(p.allFinite());
   EXPECT_EQ(down.size(), 3u);  // NaN dropped; the two far points apart; the near three in one
+}
+
+TEST(VoxelHash, GrowsKeepingEveryKeyAndValue) {
+  VoxelHash hash(0);  // sized for nothing: it must grow, many times
+  for (int i = 0; i < 20000; ++i) EXPECT_EQ(hash.insert(voxelKey(i, -i, i % 7), i), i);
+  for (int i = 0; i < 20000; ++i) EXPECT_EQ(hash.insert(voxelKey(i, -i, i % 7), -5), i);
+  EXPECT_EQ(hash.size(), 20000u);
+  EXPECT_EQ(hash.find(voxelKey(3, -3, 3)), 3);
+  EXPECT_EQ(hash.find(voxelKey(3, 3, 3)), -1);
+  hash.reset(4);
+  EXPECT_EQ(hash.find(voxelKey(3, -3, 3)), -1);
 }

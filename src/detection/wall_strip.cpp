@@ -48,16 +48,28 @@ double distanceTo(const Line& line, double x, double y) {
   return std::abs(line.normal.x() * (x - line.point.x()) + line.normal.y() * (y - line.point.y()));
 }
 
-std::size_t inlierCount(const Line& line, const BirdsEye& points, double inlier_distance) {
+// The inliers of `line`, or any count <= `best` once the line cannot have more than `best`
+// (the points left could not lift it above): RANSAC keeps only a strictly better line, so
+// most trials stop early and the best line is the same.
+std::size_t inlierCount(const Line& line, const BirdsEye& points, double inlier_distance,
+                        std::size_t best) {
   // distanceTo spelled out on plain scalars, counted in a double (exact below 2^53): SSE2
   // has no vector conversion of a double comparison to a 64-bit integer.
   const double nx = line.normal.x(), ny = line.normal.y();
   const double px = line.point.x(), py = line.point.y();
   const double *xs = points.x.data(), *ys = points.y.data();
-  double inliers = 0.0;
-  for (std::size_t k = 0; k < points.size(); ++k)
-    inliers += std::abs(nx * (xs[k] - px) + ny * (ys[k] - py)) <= inlier_distance ? 1.0 : 0.0;
-  return static_cast<std::size_t>(inliers);
+  const std::size_t n = points.size();
+  std::size_t inliers = 0;
+  constexpr std::size_t kBlock = 64;
+  for (std::size_t from = 0; from < n; from += kBlock) {
+    if (inliers + (n - from) <= best) return inliers;
+    const std::size_t to = std::min(n, from + kBlock);
+    double block = 0.0;
+    for (std::size_t k = from; k < to; ++k)
+      block += std::abs(nx * (xs[k] - px) + ny * (ys[k] - py)) <= inlier_distance ? 1.0 : 0.0;
+    inliers += static_cast<std::size_t>(block);
+  }
+  return inliers;
 }
 
 // The extent of the inliers along the line.
@@ -88,7 +100,7 @@ bool findWall(const Cloud& points, const BirdsEye& birds_eye, std::size_t cluste
     if (!lineThrough(points[static_cast<std::size_t>(i)], points[static_cast<std::size_t>(j)],
                      line))
       continue;
-    const std::size_t inliers = inlierCount(line, birds_eye, config.inlier_distance);
+    const std::size_t inliers = inlierCount(line, birds_eye, config.inlier_distance, best);
     if (inliers > best) {
       best = inliers;
       wall = line;
