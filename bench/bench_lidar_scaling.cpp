@@ -48,7 +48,7 @@ const Stages& stagesFor(int rays) {
   s.scan = sim.lidarScan(50).scan;
   s.scan.stamp = sim.stampOf(lvdot::sim::Simulator::kLidar, 50);
   s.world_from_lidar =
-      sim.world().robotPose(sim.timeOf(lvdot::sim::Simulator::kLidar, 50)) * rig.body_to_lidar;
+      sim.world().robotPose(sim.timeOf(lvdot::sim::Simulator::kLidar, 50)) * rig.body_from_lidar;
   const lvdot::LidarDetector detector(config().lidar, config().whole_box);
   s.filtered = detector.preprocess(s.scan, s.world_from_lidar, nullptr);
   s.capped = lvdot::capPoints(s.filtered, config().lidar.voxel_size,
