@@ -1,15 +1,14 @@
-// JSON and Python objects: the tracks.jsonl writer's output handed to Python as it is.
+// JSON values and Python objects, both ways (configurations, counters, metrics).
 #include <cmath>
 
 #include "bindings.hpp"
-#include "lvdot/io/tracks_jsonl.hpp"
 
 namespace lvdot::python {
 
 namespace {
 
-// New references through the C API: a frame holds thousands of numbers, and pybind11's
-// wrappers around each cost as much as the pipeline's tracking stage.
+// New references through the C API: a summary or metrics report holds hundreds of numbers,
+// and pybind11's wrappers around each cost more than making them.
 PyObject* newObject(const nlohmann::json& value) {
   using Type = nlohmann::json::value_t;
   switch (value.type()) {
@@ -102,10 +101,6 @@ nlohmann::json fromPython(const py::handle& value, const std::string& what) {
     return fromPython(value.attr("tolist")(), what);
   throw py::type_error(what + ": " + py::str(value.get_type()).cast<std::string>() +
                        " is not a JSON value");
-}
-
-py::object frameToPython(const ObstacleFrame& frame) {
-  return toPython(toJson(frame));
 }
 
 }  // namespace lvdot::python

@@ -10,4 +10,5 @@ PYBIND11_MODULE(_lvdot, m) {
   lvdot::python::bindPipeline(m);
   lvdot::python::bindRunBag(m);
   lvdot::python::bindEvaluate(m);
+  lvdot::python::bindFrames(m);
 }

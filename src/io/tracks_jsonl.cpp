@@ -95,21 +95,13 @@ json toJson(const Eigen::Vector3d& v) {
   return json::array({v.x(), v.y(), v.z()});
 }
 
-// Predicted paths are estimates: 0.1 mm and 0.01 mm² are finer than their error by far,
-// and keep each point a few dozen bytes.
-double rounded(double v, double unit) {
-  return std::isfinite(v) ? std::round(v / unit) * unit : v;
-}
-
 json pathJson(const std::vector<PathPoint>& path) {
   json out = json::array();
-  for (const PathPoint& p : path) {
-    json center = json::array();
-    for (int i = 0; i < 3; ++i) center.push_back(rounded(p.center[i], 1e-4));
-    const json cov =
-        json::array({json::array({rounded(p.cov(0, 0), 1e-8), rounded(p.cov(0, 1), 1e-8)}),
-                     json::array({rounded(p.cov(1, 0), 1e-8), rounded(p.cov(1, 1), 1e-8)})});
-    out.push_back(json{{"t", p.t}, {"center", center}, {"cov", cov}});
+  for (const PathPoint& point : path) {
+    const PathPoint p = writtenPathPoint(point);
+    const json cov = json::array(
+        {json::array({p.cov(0, 0), p.cov(0, 1)}), json::array({p.cov(1, 0), p.cov(1, 1)})});
+    out.push_back(json{{"t", p.t}, {"center", toJson(p.center)}, {"cov", cov}});
   }
   return out;
 }
@@ -252,6 +244,18 @@ std::vector<T> readJsonLines(const std::string& path, ReadReport* report, Parse 
 }
 
 }  // namespace
+
+PathPoint writtenPathPoint(const PathPoint& point) {
+  // Predicted paths are estimates: 0.1 mm and 0.01 mm² are finer than their error by far,
+  // and keep each point a few dozen bytes.
+  const auto rounded = [](double v, double unit) {
+    return std::isfinite(v) ? std::round(v / unit) * unit : v;
+  };
+  PathPoint out = point;
+  for (int i = 0; i < 3; ++i) out.center[i] = rounded(point.center[i], 1e-4);
+  for (int i = 0; i < 4; ++i) out.cov(i) = rounded(point.cov(i), 1e-8);
+  return out;
+}
 
 json toJson(const ObstacleFrame& frame) {
   json obstacles = json::array();

@@ -23,8 +23,11 @@ struct ReadReport {
 // round-trip form, so stamps like 1700000000.1234 survive exactly. NaN is written as null
 // (and such a line is rejected by readTracks).
 std::string toJsonLine(const ObstacleFrame& frame);
-// The line as a JSON value (toJsonLine is its dump): for the Python module's dicts.
+// The line as a JSON value (toJsonLine is its dump).
 nlohmann::json toJson(const ObstacleFrame& frame);
+// A predicted point as a line holds it: its centre to 0.1 mm, its covariance to 0.01 mm²
+// (the Python module's dicts hold the same values).
+PathPoint writtenPathPoint(const PathPoint& point);
 
 // Appends one line per frame to a new (truncated) file. Each line is flushed as it is
 // written: a crash loses nothing already written.
