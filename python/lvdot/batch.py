@@ -3,8 +3,10 @@
     python3 -m lvdot.batch BAG... --out DIR [--workers N] [--processes] [--scheduler ADDRESS]
         [--det2d-name det2d.jsonl] [--mode MODE] [--config FILE]
 
-Each bag is one task. Without --scheduler a local cluster of N workers runs them (threads
-of this process, or processes with --processes); with it, the cluster at ADDRESS (``dask-scheduler`` and ``dask-worker ADDRESS`` on
+Each bag is one task. Without --scheduler, N local workers run them: threads of this
+process under Dask's threaded scheduler (the C++ code releases the GIL), or with
+--processes a dask.distributed local cluster of worker processes. With --scheduler, the
+dask.distributed cluster at ADDRESS (``dask-scheduler`` and ``dask-worker ADDRESS`` on
 each machine: the bags, DIR and lvdot must be at the same paths on every machine). Each
 bag's output goes to ``DIR/<bag's folder name>_<bag file stem>/`` — tracks.jsonl,
 timing.json and summary.json, as ``lvdot run --bag BAG --out that-folder`` writes them
@@ -14,11 +16,14 @@ go to DIR/metrics.json and a table is printed. A bag that fails is reported with
 and does not stop the others; the exit code is 1 when some failed.
 """
 
+import time
+
+_STARTED = time.monotonic()  # the start-up (imports, workers) is reported
+
 import argparse
 import json
 import os
 import sys
-import time
 from concurrent.futures import ThreadPoolExecutor
 
 import lvdot
@@ -79,10 +84,10 @@ def parse_args(argv):
                     help="ROS1 bag, MCAP file, rosbag2 .db3 or folder")
     ap.add_argument("--out", required=True, metavar="DIR", help="output folder")
     ap.add_argument("--workers", type=int, default=2, metavar="N",
-                    help="worker processes of the local cluster (default 2)")
+                    help="local workers (default 2)")
     ap.add_argument("--processes", action="store_true",
-                    help="local workers as processes of their own (default: threads of this "
-                         "process; the C++ code releases the GIL)")
+                    help="local workers as processes of a dask.distributed cluster (default: "
+                         "threads of this process; the C++ code releases the GIL)")
     ap.add_argument("--scheduler", metavar="ADDRESS",
                     help="a running Dask scheduler (tcp://host:8786) instead of a local cluster")
     ap.add_argument("--det2d-name", default="det2d.jsonl", metavar="NAME",
@@ -119,16 +124,59 @@ def plan(args):
     return tasks
 
 
-def client_for(args):
-    from dask.distributed import Client, LocalCluster
+def started(workers):
+    print(f"lvdot.batch: {workers} started in {time.monotonic() - _STARTED:.2f} s",
+          file=sys.stderr)
+
+
+def run_threads(tasks, args, config, done):
+    """The bags on threads of this process under Dask's threaded scheduler; done(result) is
+    called on this thread as each bag finishes. Dask's local scheduler starts in no time;
+    a dask.distributed cluster in this process cost about 2 s of start-up here (importing
+    it and starting its scheduler and workers), a fifth of a batch of four 20 s bags."""
+    import dask
+    from dask.callbacks import Callback
+
+    class Finished(Callback):
+        def _posttask(self, key, result, dsk, state, worker_id):
+            done(result)
+
+    runs = [dask.delayed(run_one, pure=False)(bag, out, det2d, args.mode, config,
+                                              dask_key_name=f"lvdot-{os.path.basename(out)}")
+            for bag, out, det2d, _ in tasks]
+    started(f"{args.workers} local worker thread(s)")
+    with Finished():
+        dask.compute(*runs, scheduler="threads", num_workers=args.workers)
+
+
+def run_distributed(tasks, args, config, done):
+    """The bags on a dask.distributed cluster: the one at --scheduler, or local worker
+    processes (--processes; each imports lvdot and Dask first)."""
+    from dask.distributed import Client, LocalCluster, as_completed
 
     if args.scheduler:
-        return Client(args.scheduler), None
-    # The C++ code runs with the GIL released, so workers in this process run bags side by
-    # side; worker processes (--processes) each start an interpreter first (seconds here).
-    cluster = LocalCluster(n_workers=args.workers, threads_per_worker=1,
-                           processes=args.processes, dashboard_address=None)
-    return Client(cluster), cluster
+        client, cluster = Client(args.scheduler), None
+    else:
+        cluster = LocalCluster(n_workers=args.workers, threads_per_worker=1, processes=True,
+                               dashboard_address=None)
+        client = Client(cluster)
+    try:
+        started(f"{len(client.scheduler_info()['workers'])} worker(s) of {client.scheduler.address}")
+        futures = [client.submit(run_one, bag, out, det2d, args.mode, config, pure=False,
+                                 key=f"lvdot-{os.path.basename(out)}")
+                   for bag, out, det2d, _ in tasks]
+        for future in as_completed(futures):
+            try:
+                result = future.result()
+            except Exception as e:  # the worker died (out of memory, killed)
+                bag, out = next((b, o) for (b, o, _, _), f in zip(tasks, futures) if f is future)
+                result = {"bag": bag, "out": out, "error": f"{bag}: worker failed: {e}",
+                          "frames": 0, "seconds": 0.0}
+            done(result)
+    finally:
+        client.close()
+        if cluster is not None:
+            cluster.close()
 
 
 def main(argv=None):
@@ -142,38 +190,24 @@ def main(argv=None):
             return 2
     tasks = plan(args)
     os.makedirs(args.out, exist_ok=True)
-    from dask.distributed import as_completed
-
     start = time.monotonic()
-    client, cluster = client_for(args)
     # Each finished bag with a truth.json is scored here while the others still run (the
     # C++ scoring releases the GIL); the scores stay in C++ to be combined at the end.
     scoring = ThreadPoolExecutor(max_workers=1)
-    scores = {}
-    try:
-        futures = [client.submit(run_one, bag, out, det2d, args.mode, config, pure=False,
-                                 key=f"lvdot-{os.path.basename(out)}")
-                   for bag, out, det2d, _ in tasks]
-        truth_of = {out: truth for _, out, _, truth in tasks}
-        bar = ProgressBar(len(futures))
-        results = {}
-        for future in as_completed(futures):
-            try:
-                result = future.result()
-            except Exception as e:  # the worker died (out of memory, killed)
-                bag, out = next((b, o) for (b, o, _, _), f in zip(tasks, futures) if f is future)
-                result = {"bag": bag, "out": out, "error": f"{bag}: worker failed: {e}",
-                          "frames": 0, "seconds": 0.0}
-            out = result["out"]
-            results[out] = result
-            if truth_of[out] and not result["error"]:
-                scores[out] = scoring.submit(_lvdot.evaluate_run, truth_of[out],
-                                             os.path.join(out, "tracks.jsonl"))
-            bar.update(result)
-    finally:
-        client.close()
-        if cluster is not None:
-            cluster.close()
+    scores, results = {}, {}
+    truth_of = {out: truth for _, out, _, truth in tasks}
+    bar = ProgressBar(len(tasks))
+
+    def done(result):
+        out = result["out"]
+        results[out] = result
+        if truth_of[out] and not result["error"]:
+            scores[out] = scoring.submit(_lvdot.evaluate_run, truth_of[out],
+                                         os.path.join(out, "tracks.jsonl"))
+        bar.update(result)
+
+    run = run_distributed if args.scheduler or args.processes else run_threads
+    run(tasks, args, config, done)
 
     failed = [results[out] for _, out, _, _ in tasks if results[out]["error"]]
     for _, out, _, _ in tasks:

@@ -48,6 +48,7 @@ class BatchTest(unittest.TestCase):
         self.assertIn("broken_scene", done.stdout)
         self.assertIn("failed: " + broken, done.stderr)
         self.assertIn("3/3 bags, 1 failed", done.stderr)
+        self.assertIn("2 local worker thread(s) started", done.stderr)
 
         for bag in bags:
             folder = os.path.dirname(bag)
@@ -70,6 +71,23 @@ class BatchTest(unittest.TestCase):
         self.assertEqual(metrics["all"]["gt_objects"],
                          sum(m["gt_objects"] for m in metrics["runs"].values()))
         self.assertIn("office_scene", done.stdout)  # the printed table
+
+    def test_worker_processes(self):
+        # --processes: a dask.distributed local cluster instead of the threaded scheduler.
+        folder = os.path.join(tmpdir("batch_processes"), "office")
+        shutil.copytree(sim("office", 1, 3), folder)
+        bag = os.path.join(folder, "scene.bag")
+        out = os.path.join(tmpdir("batch_processes_out"), "out")
+        done = subprocess.run([sys.executable, "-m", "lvdot.batch", bag, "--out", out,
+                               "--workers", "1", "--processes"],
+                              capture_output=True, text=True, timeout=300)
+        self.assertEqual(done.returncode, 0, done.stderr)
+        self.assertIn("1 worker(s) of tcp://", done.stderr)
+        expected = os.path.join(tmpdir("cli"), "run")
+        run_cli("run", "--bag", bag, "--det2d", os.path.join(folder, "det2d.jsonl"), "--out",
+                expected)
+        self.assertEqual(read(os.path.join(out, "office_scene", "tracks.jsonl")),
+                         read(os.path.join(expected, "tracks.jsonl")))
 
     def test_bad_arguments(self):
         missing = os.path.join(tmpdir("batch_bad"), "none.bag")
