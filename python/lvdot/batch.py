@@ -206,8 +206,8 @@ def main(argv=None):
                                          os.path.join(out, "tracks.jsonl"))
         bar.update(result)
 
-    run = run_distributed if args.scheduler or args.processes else run_threads
-    run(tasks, args, config, done)
+    execute = run_distributed if args.scheduler or args.processes else run_threads
+    execute(tasks, args, config, done)
 
     failed = [results[out] for _, out, _, _ in tasks if results[out]["error"]]
     for _, out, _, _ in tasks:
