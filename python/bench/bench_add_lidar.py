@@ -9,7 +9,7 @@ odometry runs ahead of the scans, so each scan is processed inside its own add_l
 Two ways of using the frames, each on a fresh Pipeline, alternated over --rounds:
 - stream: each call's frames are read and dropped (a planner, a live node);
 - keep: every frame is kept (a recorder): Python's heap grows by the frames' objects, and
-  its new pages cost page faults (about 28 a frame here, ~0.35 ms) in the call.
+  its new pages cost page faults (20-24 a frame here, about 0.3 ms) in the call.
 Prints each round's medians and the median of the rounds.
 
 Usage: PYTHONPATH=build/python python3 python/bench/bench_add_lidar.py [--scans N]
