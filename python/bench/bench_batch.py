@@ -6,6 +6,8 @@ after another, against one `python3 -m lvdot.batch BAGS --out DIR --workers N`. 
 are linked into folders of their own without their truth.json, so the batch does not score
 them either (`lvdot run` does not). Rounds alternate which side goes first, since the
 machine's load drifts; each round checks that both sides wrote the same tracks.jsonl.
+As a reference for what two cores give here, a third side runs the same `lvdot run`
+commands as N streams of processes side by side (bags dealt round-robin), no Python.
 Prints each round, the medians and the load average.
 
 Usage: PYTHONPATH=build/python python3 python/bench/bench_batch.py [--lvdot build/lvdot]
@@ -22,6 +24,7 @@ import statistics
 import subprocess
 import sys
 import tempfile
+import threading
 import time
 
 SCENARIOS = ("office", "corridor", "crowd", "moving_robot")
@@ -56,12 +59,27 @@ def timed(cmd, **kwargs):
     return time.monotonic() - start, done
 
 
-def sequential(lvdot, bags, out):
-    start = time.monotonic()
+def run_each(lvdot, bags, out):
     for bag in bags:
         folder = os.path.dirname(bag)
         timed([lvdot, "run", "--bag", bag, "--det2d", os.path.join(folder, "det2d.jsonl"),
                "--out", os.path.join(out, os.path.basename(folder) + "_scene")])
+
+
+def sequential(lvdot, bags, out):
+    start = time.monotonic()
+    run_each(lvdot, bags, out)
+    return time.monotonic() - start
+
+
+def streams(lvdot, bags, out, n):
+    """The same commands as n streams side by side (bag i in stream i mod n)."""
+    start = time.monotonic()
+    threads = [threading.Thread(target=run_each, args=(lvdot, bags[i::n], out)) for i in range(n)]
+    for t in threads:
+        t.start()
+    for t in threads:
+        t.join()
     return time.monotonic() - start
 
 
@@ -90,8 +108,9 @@ def main():
         bags = linked(folders, work)
         print(f"{len(bags)} bags ({', '.join(os.path.basename(f) for f in folders)}), "
               f"--workers {args.workers} {' '.join(args.extra)}")
-        print("round  first       sequential  batch   batch/seq  load   (batch's start-up)")
-        seq_s, batch_s, ratios, loads = [], [], [], []
+        print("round  first       sequential  batch   batch/seq  streams/seq  load   "
+              "(batch's start-up)")
+        seq_s, batch_s, ratios, stream_ratios, loads = [], [], [], [], []
         for r in range(args.rounds):
             seq_out, batch_out = os.path.join(work, f"seq{r}"), os.path.join(work, f"batch{r}")
             load_before = load()
@@ -101,6 +120,7 @@ def main():
             else:
                 b, started = batch(bags, batch_out, args.workers, args.extra)
                 s = sequential(args.lvdot, bags, seq_out)
+            p = streams(args.lvdot, bags, os.path.join(work, f"streams{r}"), args.workers)
             loads.append((load_before + load()) / 2)
             for name in sorted(os.listdir(seq_out)):
                 if not filecmp.cmp(os.path.join(seq_out, name, "tracks.jsonl"),
@@ -109,15 +129,17 @@ def main():
             seq_s.append(s)
             batch_s.append(b)
             ratios.append(b / s)
+            stream_ratios.append(p / s)
             first = "sequential" if r % 2 == 0 else "batch"
             print(f"{r + 1:5d}  {first:10s}  {s:8.2f} s  {b:5.2f} s  {b / s:8.2f}×  "
-                  f"{loads[-1]:4.1f}   {started}")
-            shutil.rmtree(seq_out)
-            shutil.rmtree(batch_out)
+                  f"{p / s:10.2f}×  {loads[-1]:4.1f}   {started}")
+            for folder in (seq_out, batch_out, os.path.join(work, f"streams{r}")):
+                shutil.rmtree(folder)
         med = statistics.median
         print(f"medians: sequential {med(seq_s):.2f} s, batch {med(batch_s):.2f} s, "
-              f"batch/sequential {med(ratios):.2f}× (rounds' ratios), load average "
-              f"{med(loads):.1f}; tracks.jsonl identical in every round")
+              f"batch/sequential {med(ratios):.2f}× (rounds' ratios), {args.workers} streams of "
+              f"lvdot run {med(stream_ratios):.2f}×, load average {med(loads):.1f}; "
+              "tracks.jsonl identical in every round")
     finally:
         shutil.rmtree(work, ignore_errors=True)
 
