@@ -36,8 +36,9 @@ class ResultBag : public RecordBackend {
             const FrameIds& frames)
       : path_(path),
         // Camera topics only name tf frames here: the recorder writes no camera streams.
-        // zstd level 1: compressing at 3 took as long as the rest of --record.
-        writer_(path, rig, topics, frames, cameraTopics(rig), {}, FileOptions{1}),
+        // lz4 chunks: zstd, even at level 1, took a sixth of the run's CPU to compress.
+        writer_(path, rig, topics, frames, cameraTopics(rig), {},
+                FileOptions{ChunkCompression::kLz4, 1}),
         frames_(frames) {
     for (std::size_t i = 0; i < rig.cameras.size(); ++i)
       camera_frames_.push_back(frames.camera(i, rig.cameras[i].name));

@@ -153,6 +153,10 @@ BagWriter::BagWriter(const std::string& path, const SensorRig& rig, TopicsConfig
     if (ext == ".mcap") {
       mcap::WriterOptions options;
       options.zstd_level = file.zstd_level;
+      options.compression = file.compression == ChunkCompression::kLz4 ? mcap::Compression::kLz4
+                            : file.compression == ChunkCompression::kNone
+                                ? mcap::Compression::kNone
+                                : mcap::Compression::kZstd;
       bag_->mcap = std::make_unique<mcap::Writer>(path, options);
     } else if (ext == ".db3") {
       bag_->db3 = std::make_unique<db3::Writer>(path);

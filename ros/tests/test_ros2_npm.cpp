@@ -9,10 +9,12 @@
 #include <filesystem>
 #include <fstream>
 #include <nlohmann/json.hpp>
+#include <set>
 
 #include "../../tests/cli_fixtures.hpp"
 #include "bag_variants.hpp"
 #include "lvdot/io/tracks_jsonl.hpp"
+#include "mcap_format.hpp"
 #include "mcap_source.hpp"
 #include "ros2_fixtures.hpp"
 
@@ -246,6 +248,25 @@ TEST(Ros2Npm, McapWrittenByLvdotIsReadAndDecodedByMcapCore) {
 
 // The results as Foxglove Studio reads them: every topic decoded by its schema, the
 // obstacles and marker boxes of the largest frame equal to that frame's tracks.
+// The compression named by each top-level chunk of an MCAP, walking its records.
+static std::set<std::string> chunkCompressions(const std::string& path) {
+  std::ifstream in(path, std::ios::binary);
+  const std::vector<std::uint8_t> bytes((std::istreambuf_iterator<char>(in)), {});
+  std::set<std::string> out;
+  std::size_t pos = sizeof(mcap::kMagic);
+  while (pos + 9 <= bytes.size()) {
+    const std::uint8_t op = bytes[pos];
+    std::uint64_t length = 0;
+    for (int i = 0; i < 8; ++i) length |= std::uint64_t{bytes[pos + 1 + i]} << (8 * i);
+    if (length > bytes.size() - pos - 9) break;
+    if (op == mcap::kChunk)
+      out.insert(mcap::readChunk({&bytes[pos + 9], length, "chunk"}).compression);
+    if (op == mcap::kFooter) break;
+    pos += 9 + length;
+  }
+  return out;
+}
+
 TEST(Ros2Npm, McapRecordedByLvdotRunIsReadAndDecodedByMcapCore) {
   if (!ready()) return;
   TempDir dir;
@@ -260,6 +281,8 @@ TEST(Ros2Npm, McapRecordedByLvdotRunIsReadAndDecodedByMcapCore) {
   const lvdot::test::Result r = node("read_mcap.mjs " + d + "r.mcap");
   ASSERT_EQ(r.code, 0) << r.output;
   const json read = json::parse(r.output);
+  // lz4 chunks: compressing them costs a fraction of zstd's (docs/benchmarks.md).
+  EXPECT_EQ(chunkCompressions(d + "r.mcap"), std::set<std::string>{"lz4"});
   detail::McapSource source(d + "r.mcap");
   ASSERT_EQ(read.size(), 7u) << r.output.substr(0, 2000);
   for (const TopicInfo& t : source.summary().topics) {

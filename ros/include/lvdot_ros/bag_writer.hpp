@@ -31,9 +31,12 @@ struct ImageTransport {
 };
 
 // Choices of the file's format that change its bytes, not its messages.
+enum class ChunkCompression { kZstd, kLz4, kNone };
 struct FileOptions {
-  // An MCAP's zstd chunks: 3 as the mcap CLI writes them; 1 (`--record`) about twice as
-  // fast to compress, into some 8 % more bytes.
+  // An MCAP's chunks: zstd as the mcap CLI writes them, or lz4 (`--record`: several times
+  // faster to compress, into larger chunks; Foxglove reads both).
+  ChunkCompression compression = ChunkCompression::kZstd;
+  // zstd's level: 3 as the mcap CLI; 1 about twice as fast, into some 8 % more bytes.
   int zstd_level = 3;
 };
 
