@@ -223,6 +223,7 @@ BagRunResult runBagFile(const BagRunOptions& o, const FramesCallback& on_frames,
       {"wall_seconds", wall},
       {"read_seconds", run.read_seconds},
       {"read_cpu_seconds", run.read_cpu_seconds},
+      {"threads", pipeline.threads()},
       {"realtime_factor", wall > 0 ? span / wall : 0.0},
       {"error", run.error.empty() ? nlohmann::json() : nlohmann::json(run.error)}};
   if (replay_2d)
@@ -237,6 +238,7 @@ BagRunResult runBagFile(const BagRunOptions& o, const FramesCallback& on_frames,
   result.wall_seconds = wall;
   result.read_seconds = run.read_seconds;
   result.read_cpu_seconds = run.read_cpu_seconds;
+  result.threads = pipeline.threads();
   result.counters = pipeline.counters();
   result.timings = pipeline.timings();
   result.summary = std::move(summary);

@@ -29,6 +29,7 @@ struct BagRunResult {
   long frames = 0;
   double bag_seconds = 0.0, wall_seconds = 0.0;
   double read_seconds = 0.0, read_cpu_seconds = 0.0;
+  int threads = 1;  // the detectors' (Pipeline::threads)
   PipelineCounters counters;
   StageTimings timings;
   nlohmann::json summary;  // summary.json

@@ -35,6 +35,7 @@ struct DemoOptions {
   std::string video_still;  // --video-still FILE
   int video_height = VideoConfig{}.height;
   SensorRates rates;
+  int threads = -1;  // --threads N
 };
 
 // --video: the primary camera's depth frames (the simulator renders no color images), or
@@ -73,7 +74,8 @@ const TruthFrame* truthAt(const std::vector<TruthFrame>& truth, double stamp) {
 
 // The three modes on the same scenario and seed, as the paper's Table I compares them.
 int runAblation(const DemoOptions& o) {
-  const Config config = o.config.empty() ? Config{} : loadConfig(o.config);
+  Config config = o.config.empty() ? Config{} : loadConfig(o.config);
+  applyThreads(o.threads, config.pipeline.threads);
   std::filesystem::create_directories(o.out);
   std::vector<std::pair<std::string, EvalResult>> rows;
   nlohmann::json report = nlohmann::json::object();
@@ -94,6 +96,7 @@ int runAblation(const DemoOptions& o) {
 int runDemo(const DemoOptions& o) {
   if (o.ablation) return runAblation(o);
   Config config = o.config.empty() ? Config{} : loadConfig(o.config);
+  applyThreads(o.threads, config.pipeline.threads);
   const Mode mode = parseMode(o.mode);
   if (o.debug_images) config.udepth.keep_map = true;
   std::filesystem::create_directories(o.out);
@@ -148,7 +151,8 @@ int runDemo(const DemoOptions& o) {
               << c.frames_out << " frames out (" << c.frames_extrapolated
               << " camera-rate frames carried forward)\n";
   std::cout << "\n"
-            << "Per-stage timing (this machine; depth and color on threads of their own)\n"
+            << "Per-stage timing (this machine; the detectors on " << run.threads
+            << (run.threads == 1 ? " thread" : " threads") << ")\n"
             << formatTimingTable(run.timings) << "\n"
             << "Accuracy against whole-object truth (" << truth.size() << " frames)\n"
             << formatTable(metrics) << "\n"
@@ -184,6 +188,7 @@ Command addDemoCommand(CLI::App& app) {
       ->capture_default_str()
       ->check(CLI::Range(0.5, 3600.0));
   addRateOptions(app, o->rates);
+  addThreadsOption(app, o->threads);
   return [o] { return runDemo(*o); };
 }
 

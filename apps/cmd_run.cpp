@@ -19,6 +19,7 @@ int runBag(const RunOptions& o) {
   options.bag = o.bag;
   options.config = o.config.empty() ? Config{} : loadConfig(o.config);
   if (o.fixed) options.config.pipeline.pose_source = "static";
+  applyThreads(o.threads, options.config.pipeline.threads);
   options.mode = parseMode(o.mode);
   options.det2d = o.det2d;
   options.out = o.out;
@@ -38,7 +39,8 @@ int runBag(const RunOptions& o) {
             << "input: " << c.scans << " LiDAR scans (" << c.scans_processed << " processed), "
             << c.depth_frames << " depth frames (" << c.depth_processed << " processed), "
             << c.boxes_processed << " frames of 2D boxes, " << c.odometry << " odometry\n"
-            << "Per-stage timing (this machine; depth and color on threads of their own)\n"
+            << "Per-stage timing (this machine; the detectors on " << run.threads
+            << (run.threads == 1 ? " thread" : " threads") << ")\n"
             << formatTimingTable(run.timings) << "wrote " << run.frames << " frames to " << o.out
             << "/{tracks.jsonl, timing.json, summary.json}\n";
   if (!run.error.empty()) {
@@ -76,6 +78,7 @@ Command addRunCommand(CLI::App& app) {
   app.add_flag("--static", o->fixed,
                "the sensors do not move: the body pose is pipeline.static_pose (identity) at "
                "every stamp, no odometry needed");
+  addThreadsOption(app, o->threads);
   return [o] {
     if (!o->det3d.empty() && (!o->video.empty() || !o->record.empty()))
       throw std::invalid_argument("run: --video and --record need --bag, not --det3d");

@@ -22,10 +22,12 @@ struct SweepOptions {
   double duration = 20.0;
   std::string config;
   SensorRates rates;
+  int threads = -1;  // --threads N
 };
 
 int runSweep(const SweepOptions& o) {
-  const Config config = o.config.empty() ? Config{} : loadConfig(o.config);
+  Config config = o.config.empty() ? Config{} : loadConfig(o.config);
+  applyThreads(o.threads, config.pipeline.threads);
   std::vector<Mode> modes;
   for (const std::string& m : o.modes) modes.push_back(parseMode(m));
   std::vector<std::pair<std::string, EvalResult>> rows;
@@ -73,6 +75,7 @@ Command addSweepCommand(CLI::App& app) {
       ->check(CLI::Range(0.5, 3600.0));
   app.add_option("--config", o->config, "YAML configuration read over the defaults");
   addRateOptions(app, o->rates);
+  addThreadsOption(app, o->threads);
   return [o] { return runSweep(*o); };
 }
 

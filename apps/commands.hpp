@@ -12,6 +12,17 @@ using Command = std::function<int()>;
 inline constexpr int kExitFailure = 1;
 inline constexpr int kExitUsage = 2;
 
+// --threads N: pipeline.threads for this run, over the configuration's (-1: not given).
+inline void addThreadsOption(CLI::App& app, int& threads) {
+  app.add_option("--threads", threads,
+                 "threads of a tick's detectors (pipeline.threads): 1 single-threaded, 0 one "
+                 "per detector and core")
+      ->check(CLI::Range(0, 64));
+}
+inline void applyThreads(int threads, int& configured) {
+  if (threads >= 0) configured = threads;
+}
+
 Command addConfigCommand(CLI::App& app);
 Command addEvalCommand(CLI::App& app);
 Command addDemoCommand(CLI::App& app);

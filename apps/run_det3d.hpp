@@ -11,6 +11,7 @@ struct RunOptions {
   std::string mode = "fused";
   std::string out = "lvdot-run";
   bool fixed = false;  // --static: the sensors do not move
+  int threads = -1;    // --threads N (bag runs), -1: pipeline.threads of the configuration
   // --det3d only: "lvdot", or "ab3dmot" (the baseline of tracking/baseline_tracker.hpp)
   std::string tracker = "lvdot";
 };

@@ -36,6 +36,7 @@ ScenarioRun runScenario(const Config& config, const std::string& scenario, std::
   run.meta = simulator.meta();
   run.timings = pipeline.timings();
   run.counters = pipeline.counters();
+  run.threads = pipeline.threads();
   run.pipeline_mode = mode;
   run.world = simulator.world();
   return run;

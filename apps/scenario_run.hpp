@@ -22,6 +22,7 @@ struct ScenarioRun {
   nlohmann::json meta;
   StageTimings timings;
   PipelineCounters counters;
+  int threads = 1;  // the detectors' (Pipeline::threads)
   Mode pipeline_mode = Mode::kLidar;
   FrameSnapshot picture;  // the frame at half the duration
   sim::World world;

@@ -99,6 +99,10 @@ struct PipelineConfig {
   // Height bands are measured from the floor: "fixed" at rig.floor_z, or "auto": fitted
   // per scan to the lowest flat returns near the robot (core/floor.hpp, section floor).
   std::string floor = "fixed";
+  // Threads of a fusion tick's detectors (LiDAR, depth, color side by side; the output is
+  // the same with any count): 1 runs them one after the other on the caller's thread, 0 as
+  // many as there are detectors and cores. Bag reading has its own thread either way.
+  int threads = 0;
 };
 
 struct Config {

@@ -64,6 +64,9 @@ void visitPipeline(PipelineConfig& c, V& v) {
   v.field("boxes_lifetime", c.boxes_lifetime, "s, older 2D boxes are stale and ignored",
           kNonNegative);
   v.field("floor", c.floor, "fixed (rig.floor_z) or auto (fitted per scan): height bands' zero");
+  v.field("threads", c.threads,
+          "threads of a tick's detectors: 1 single-threaded, 0 one per detector and core",
+          Range{0, 64});
 }
 
 template <class V>

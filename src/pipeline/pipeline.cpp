@@ -3,7 +3,7 @@
 #include <algorithm>
 #include <chrono>
 #include <cstdio>
-#include <future>
+#include <functional>
 #include <limits>
 #include <stdexcept>
 
@@ -25,6 +25,9 @@ Pipeline::Pipeline(const Config& config, Mode mode, std::unique_ptr<Detector2D> 
       tracker_(config.tracker, config.association, config.kalman, config.dynamic),
       floor_(config.floor, config.rig.floor_z),
       floor_z_(config.rig.floor_z) {
+  // One detector task per sensor kind the mode uses: more threads would only wait.
+  const int detectors = mode_ == Mode::kLidar ? 1 : (mode_ == Mode::kCamera ? 2 : 3);
+  pool_ = std::make_unique<WorkerPool>(poolThreads(config.pipeline.threads, detectors));
   if (mode_ != Mode::kLidar && rig_.cameras.empty())
     throw std::invalid_argument(toString(mode_) + " mode needs a camera, but rig.cameras is empty");
 }
@@ -180,23 +183,21 @@ std::optional<ObstacleFrame> Pipeline::step(SyncFrame frame) {
   return out;
 }
 
-// The tick's detectors side by side: depth and color each on a thread of their own while
-// the LiDAR's runs here (they share nothing; their timings merge afterwards in one order).
+// The tick's detectors side by side on the pool (they share nothing: each writes its own
+// part of `detected` and its own timings, merged afterwards in one fixed order, so the
+// output and timing.json's stages are the same whatever thread ran what).
 ObstacleFrame Pipeline::tick(SyncFrame& frame) {
   floor_z_ = estimateFloor(frame);
   floor_from_world_ = Pose(Eigen::Translation3d(0.0, 0.0, -floor_z_));
   Detected detected;
   StageTimings lidar_timings, depth_timings, color_timings;
-  std::future<void> depth_task, color_task;
+  std::vector<std::function<void()>> tasks;
+  if (frame.scan) tasks.emplace_back([&] { detectLidar(frame, detected, lidar_timings); });
   if (!frame.depth.empty())
-    depth_task =
-        std::async(std::launch::async, [&] { detectDepth(frame, detected, depth_timings); });
+    tasks.emplace_back([&] { detectDepth(frame, detected, depth_timings); });
   if (!frame.boxes.empty() || !frame.color.empty())
-    color_task =
-        std::async(std::launch::async, [&] { detected.views = viewsOf(frame, color_timings); });
-  detectLidar(frame, detected, lidar_timings);
-  if (depth_task.valid()) depth_task.get();
-  if (color_task.valid()) color_task.get();
+    tasks.emplace_back([&] { detected.views = viewsOf(frame, color_timings); });
+  pool_->run(tasks);
   timings_.merge(lidar_timings);
   timings_.merge(depth_timings);
   timings_.merge(color_timings);

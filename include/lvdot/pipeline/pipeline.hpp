@@ -4,8 +4,9 @@
 //
 // Messages go first to the Synchronizer, which holds them until a frame is complete: a
 // fusion tick (a LiDAR scan; a depth frame in camera mode) with each camera's nearest depth
-// frame and 2D boxes, every message with its body pose. A frame's detectors run side by
-// side (LiDAR on this thread, depth and color on their own), then fusion and tracking.
+// frame and 2D boxes, every message with its body pose. A frame's detectors (LiDAR, depth,
+// color) run side by side on a small pool of threads (pipeline.threads; 1: one after the
+// other on the caller's), then fusion and tracking; the output is the same either way.
 // Between LiDAR ticks each depth frame's stamp also gets an output frame, the tracks
 // carried forward, so the output runs at least at the camera's rate.
 //
@@ -23,6 +24,7 @@
 #include "lvdot/core/floor.hpp"
 #include "lvdot/core/messages.hpp"
 #include "lvdot/core/timing.hpp"
+#include "lvdot/core/worker_pool.hpp"
 #include "lvdot/depth/visual_depth_detector.hpp"
 #include "lvdot/fusion/fusion.hpp"
 #include "lvdot/lidar/deskew.hpp"
@@ -71,6 +73,8 @@ class Pipeline {
   // at the scan's pose for want of a body pose at their time.
   const DeskewCounters& deskew() const { return deskew_; }
   Mode mode() const { return mode_; }
+  // Threads the detectors run on (pipeline.threads resolved: 1 = single-threaded).
+  int threads() const { return pool_->threads(); }
 
  private:
   struct Detected {                // one frame's detector results, each part written by one stage
@@ -116,7 +120,8 @@ class Pipeline {
   Pose floor_from_world_ = Pose::Identity();  // the shift by -floor_z_
   std::vector<std::string> notes_;            // the pipeline's own
   bool floor_noted_ = false;
-  Cloud floor_samples_;  // the fit's input, reused between ticks
+  Cloud floor_samples_;               // the fit's input, reused between ticks
+  std::unique_ptr<WorkerPool> pool_;  // the detectors' threads, started once
 };
 
 }  // namespace lvdot
