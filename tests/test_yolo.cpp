@@ -2,6 +2,7 @@
 // on the darknet package's person.jpg.
 #include <gtest/gtest.h>
 
+#include <cstring>
 #include <string>
 
 #include "lvdot/color/letterbox.hpp"
@@ -63,6 +64,37 @@ TEST(YoloLetterbox, DegenerateSizesStayDefined) {
   EXPECT_EQ(out.at<cv::Vec3b>(158, 10), cv::Vec3b(127, 127, 127));
   // An empty image gives a grey canvas, not a crash.
   EXPECT_EQ(letterboxImage(cv::Mat(), letterboxFor({0, 0}, 32)).size(), cv::Size(32, 32));
+}
+
+TEST(YoloLetterbox, IntoABufferReusesItAndMatchesTheCopy) {
+  REQUIRE_MODEL();
+  const cv::Mat photo = personImage().image;
+  const Letterbox box = letterboxFor(photo.size(), 320);
+  cv::Mat canvas;
+  letterboxInto(photo, box, canvas);
+  const uchar* memory = canvas.data;
+  letterboxInto(photo, box, canvas);  // the second frame: no new buffer
+  EXPECT_EQ(canvas.data, memory);
+  const cv::Mat copy = letterboxImage(photo, box);
+  ASSERT_EQ(canvas.size(), copy.size());
+  EXPECT_EQ(cv::norm(canvas, copy, cv::NORM_INF), 0.0);
+}
+
+TEST(YoloLetterbox, BlobIsBitForBitOpenCvs) {
+  REQUIRE_MODEL();
+  const cv::Mat photo = personImage().image;
+  cv::Mat canvas, blob;
+  letterboxInto(photo, letterboxFor(photo.size(), 320), canvas);
+  rgbBlobInto(canvas, blob);
+  const float* memory = blob.ptr<float>();
+  rgbBlobInto(canvas, blob);
+  EXPECT_EQ(blob.ptr<float>(), memory);
+  const cv::Mat expected =
+      cv::dnn::blobFromImage(canvas, 1.0 / 255.0, cv::Size(), cv::Scalar(), true, false);
+  ASSERT_EQ(blob.dims, 4);
+  for (int i = 0; i < 4; ++i) ASSERT_EQ(blob.size[i], expected.size[i]) << "axis " << i;
+  ASSERT_EQ(blob.type(), expected.type());
+  EXPECT_EQ(std::memcmp(blob.ptr<float>(), expected.ptr<float>(), blob.total() * sizeof(float)), 0);
 }
 
 TEST(YoloDetector, FindsThePersonAt320) {

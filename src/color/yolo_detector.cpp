@@ -219,8 +219,8 @@ YoloDetector::YoloDetector(const YoloConfig& config) : config_(config) {
 }
 
 std::vector<cv::Mat> YoloDetector::forward(const cv::Mat& input) {
-  // swapRB: the image is BGR, darknet weights expect RGB.
-  net_.setInput(cv::dnn::blobFromImage(input, 1.0 / 255.0, cv::Size(), cv::Scalar(), true, false));
+  rgbBlobInto(input, blob_);  // RGB: the image is BGR, darknet weights expect RGB
+  net_.setInput(blob_);
   std::vector<cv::Mat> outs;
   net_.forward(outs, outputs_);
   return outs;
@@ -233,7 +233,8 @@ Detections2D YoloDetector::detect(const ColorImage& image) {
                                 cv::typeToString(image.image.type()));
   const cv::Size size = image.image.size();
   const Letterbox lb = letterboxFor(size, config_.input_size);
-  const std::vector<cv::Mat> outs = forward(letterboxImage(image.image, lb));
+  letterboxInto(image.image, lb, canvas_);
+  const std::vector<cv::Mat> outs = forward(canvas_);
 
   // OpenCV's region layer (4.6) already multiplies the class columns by the objectness
   // (column 4) and zeroes products below its own threshold, so a column is the score.

@@ -1,6 +1,7 @@
 #pragma once
 // Letterboxing: fit an image into a square network input keeping its aspect ratio, padding
-// the rest with grey, and map points between the two (YOLO's input convention).
+// the rest with grey, and map points between the two (YOLO's input convention); and the
+// network's input blob made from it.
 #include <opencv2/core.hpp>
 
 namespace lvdot {
@@ -28,5 +29,15 @@ Letterbox letterboxFor(const cv::Size& image_size, int size);
 // The letterboxed image: `image` resized by `box` (bilinear, as darknet) centred on a grey
 // size × size canvas of the same type.
 cv::Mat letterboxImage(const cv::Mat& image, const Letterbox& box, int grey = kLetterboxGrey);
+// The same into `canvas`, whose memory is reused when it already has the size and type
+// (a detector's per-frame buffer: no allocation, no page faults).
+void letterboxInto(const cv::Mat& image, const Letterbox& box, cv::Mat& canvas,
+                   int grey = kLetterboxGrey);
+
+// A CV_8UC3 BGR image as a 1 × 3 × rows × cols CV_32F blob of RGB planes scaled by 1/255,
+// in one pass and into `blob`'s memory when it has the shape: bit for bit what
+// cv::dnn::blobFromImage(bgr, 1 / 255.0, {}, {}, swapRB = true) gives, without its
+// intermediate float image, channel copies and zero fills.
+void rgbBlobInto(const cv::Mat& bgr, cv::Mat& blob);
 
 }  // namespace lvdot

@@ -63,6 +63,7 @@ class YoloDetector : public Detector2D {
   std::vector<std::string> names_;
   std::vector<int> kept_;  // indices into names_ of config_.classes
   std::vector<std::string> outputs_;
+  cv::Mat canvas_, blob_;  // the letterboxed image and the network input, reused per frame
 };
 
 // The detector, or nullptr with one sentence in *warning (when non-null) if no model is
