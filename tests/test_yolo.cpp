@@ -3,7 +3,9 @@
 #include <gtest/gtest.h>
 
 #include <cstring>
+#include <opencv2/core/utility.hpp>
 #include <string>
+#include <vector>
 
 #include "lvdot/color/letterbox.hpp"
 #include "lvdot/color/yolo_detector.hpp"
@@ -189,6 +191,34 @@ TEST(YoloDetector, IsDeterministicAndQuietOnBlankImages) {
       EXPECT_GE(d.box.y1, 0);
       EXPECT_LE(d.box.y2, s.height);
     }
+  }
+}
+
+// color.threads: OpenCV splits the network's layers over threads; each output is computed
+// the same way whichever thread does it, so the boxes are the same to the last bit.
+TEST(YoloDetector, OpenCvThreadsGiveTheSameBoxes) {
+  REQUIRE_MODEL();
+  const int before = cv::getNumThreads();
+  std::vector<Detections2D> outs;
+  for (const int threads : {1, 2}) {
+    YoloConfig config;
+    config.classes = {"person", "dog", "sheep"};
+    config.threads = threads;
+    YoloDetector yolo(config);
+    EXPECT_EQ(cv::getNumThreads(), threads);
+    outs.push_back(yolo.detect(personImage()));
+  }
+  cv::setNumThreads(before);  // process-wide
+  ASSERT_EQ(outs[0].boxes.size(), 3u);
+  ASSERT_EQ(outs[0].boxes.size(), outs[1].boxes.size());
+  for (std::size_t i = 0; i < outs[0].boxes.size(); ++i) {
+    const Detection2D &a = outs[0].boxes[i], &b = outs[1].boxes[i];
+    EXPECT_EQ(a.label, b.label);
+    EXPECT_EQ(a.score, b.score);
+    EXPECT_EQ(a.box.x1, b.box.x1);
+    EXPECT_EQ(a.box.y1, b.box.y1);
+    EXPECT_EQ(a.box.x2, b.box.x2);
+    EXPECT_EQ(a.box.y2, b.box.y2);
   }
 }
 
