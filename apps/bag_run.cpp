@@ -139,7 +139,7 @@ BagRunResult runBagFile(const BagRunOptions& o, const FramesCallback& on_frames,
   const auto wall_start = std::chrono::steady_clock::now();
   Progress progress(o.progress);
   StreamSpans spans;
-  std::size_t next_2d = 0;
+  Det2dReplay replay(std::move(det2d.frames));
   bool first = true;
   try {
     // The bag is read and decoded on a second thread; progress travels with each message.
@@ -161,8 +161,7 @@ BagRunResult runBagFile(const BagRunOptions& o, const FramesCallback& on_frames,
       const SensorMessage* msg = &item->first;
       const double stamp = stampOf(*msg);
       // Replayed 2D boxes join the bag's stream in stamp order.
-      while (next_2d < det2d.frames.size() && det2d.frames[next_2d].stamp <= stamp)
-        take(pipeline.process(det2d.frames[next_2d++]));
+      replay.until(stamp, [&](const Detections2D& f) { take(pipeline.process(f)); });
       spans.add(*msg);
       sinks.message(*msg, item->second);
       try {
@@ -184,7 +183,7 @@ BagRunResult runBagFile(const BagRunOptions& o, const FramesCallback& on_frames,
   } catch (const ros1::BagError& e) {
     run.error = e.what();
   }
-  while (next_2d < det2d.frames.size()) take(pipeline.process(det2d.frames[next_2d++]));
+  replay.rest([&](const Detections2D& f) { take(pipeline.process(f)); });
   take(pipeline.flush());
   try {
     sinks.finish();

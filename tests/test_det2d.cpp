@@ -196,3 +196,29 @@ TEST_F(Det2d, EmptyFileAndMissingFile) {
 
 }  // namespace
 }  // namespace lvdot
+
+namespace lvdot {
+
+// Replayed frames join a stream in stamp order: each once, those at a message's own stamp
+// before it, the rest at the end.
+TEST(Det2dReplay, HandsOutEachFrameOnceInStampOrder) {
+  std::vector<Detections2D> frames(4);
+  const double stamps[] = {1.0, 2.0, 2.0, 5.0};
+  for (std::size_t i = 0; i < frames.size(); ++i) frames[i].stamp = stamps[i];
+  Det2dReplay replay(frames);
+  std::vector<double> seen;
+  const auto take = [&](const Detections2D& f) { seen.push_back(f.stamp); };
+  replay.until(0.5, take);
+  EXPECT_TRUE(seen.empty());
+  replay.until(2.0, take);
+  EXPECT_EQ(seen, (std::vector<double>{1.0, 2.0, 2.0}));
+  replay.until(2.0, take);  // nothing twice
+  EXPECT_EQ(seen.size(), 3u);
+  replay.rest(take);
+  EXPECT_EQ(seen, (std::vector<double>{1.0, 2.0, 2.0, 5.0}));
+  replay.rest(take);
+  EXPECT_EQ(seen.size(), 4u);
+  EXPECT_EQ(replay.size(), 4u);
+}
+
+}  // namespace lvdot

@@ -82,7 +82,7 @@ std::vector<ObstacleFrame> NodeCore::flush() {
   for (const SensorMessage& m : held_) feed(m, out);
   held_.clear();
   if (!pipeline_) return out;  // no input at all
-  while (next_2d_ < det2d_.size()) process(det2d_[next_2d_++], out);
+  det2d_.rest([&](const Detections2D& f) { process(f, out); });
   const auto t0 = std::chrono::steady_clock::now();
   for (ObstacleFrame& f : pipeline_->flush()) out.push_back(std::move(f));
   pipeline_ms_ +=
@@ -108,8 +108,7 @@ void NodeCore::feed(const SensorMessage& message, std::vector<ObstacleFrame>& ou
   if (!pipeline_) start();
   // Replayed 2D boxes join the stream in stamp order, as in `lvdot run --det2d`.
   const double stamp = stampOf(message);
-  while (next_2d_ < det2d_.size() && det2d_[next_2d_].stamp <= stamp)
-    process(det2d_[next_2d_++], out);
+  det2d_.until(stamp, [&](const Detections2D& f) { process(f, out); });
   process(message, out);
 }
 
@@ -157,7 +156,7 @@ void NodeCore::start() {
   std::unique_ptr<Detector2D> color;
   if (!options_.det2d.empty() && !color_sizes.empty()) {
     Det2dReadResult read = readDet2d(options_.det2d, color_sizes);
-    det2d_ = std::move(read.frames);
+    det2d_ = Det2dReplay(std::move(read.frames));
     for (std::string& w : read.warnings) notes_.push_back(std::move(w));
   } else if (options_.mode != Mode::kLidar && color_seen_) {
     std::string warning;

@@ -13,6 +13,7 @@
 
 #include "lvdot/config.hpp"
 #include "lvdot/core/messages.hpp"
+#include "lvdot/io/det2d_jsonl.hpp"
 #include "lvdot/pipeline/pipeline.hpp"
 #include "lvdot_ros/msgs.hpp"
 #include "lvdot_ros/tf_static.hpp"
@@ -85,8 +86,7 @@ class NodeCore {
   double first_stamp_ = 1e300, newest_stamp_ = -1e300;
   SensorRig rig_;
   std::unique_ptr<Pipeline> pipeline_;
-  std::vector<Detections2D> det2d_;
-  std::size_t next_2d_ = 0;
+  Det2dReplay det2d_;
   bool color_seen_ = false;
   double pipeline_ms_ = 0.0;
   std::vector<std::string> notes_;

@@ -4,6 +4,7 @@
 #include <array>
 #include <cstddef>
 #include <string>
+#include <utility>
 #include <vector>
 
 #include "lvdot/core/types.hpp"
@@ -32,6 +33,29 @@ Det2dReadResult readDet2d(const std::string& path, const std::vector<std::array<
 // One camera of image_width × image_height pixels.
 Det2dReadResult readDet2d(const std::string& path, int image_width, int image_height,
                           std::size_t max_warnings = 10);
+
+// Replayed 2D boxes joining a message stream in stamp order (`lvdot run --det2d`, the node's
+// ~det2d): before each message, the frames stamped at or before it; at the end the rest.
+// Each frame is handed out once, in the file's stamp order.
+class Det2dReplay {
+ public:
+  Det2dReplay() = default;
+  explicit Det2dReplay(std::vector<Detections2D> frames) : frames_(std::move(frames)) {}
+  // `take(frame)` for each frame not yet handed out with stamp <= `stamp`.
+  template <class Take>
+  void until(double stamp, Take&& take) {
+    while (next_ < frames_.size() && frames_[next_].stamp <= stamp) take(frames_[next_++]);
+  }
+  template <class Take>
+  void rest(Take&& take) {
+    while (next_ < frames_.size()) take(frames_[next_++]);
+  }
+  std::size_t size() const { return frames_.size(); }
+
+ private:
+  std::vector<Detections2D> frames_;
+  std::size_t next_ = 0;
+};
 
 // One det2d.jsonl line (no trailing newline). Numbers are written in their shortest
 // round-trip form, so readDet2d gives back the same stamps and boxes bit for bit.
