@@ -2,6 +2,8 @@
 // Box-only association, the two score stages, confirmation and birth clearance.
 #include <gtest/gtest.h>
 
+#include <cmath>
+
 #include "lvdot/tracking/association.hpp"
 #include "lvdot/tracking/baseline_tracker.hpp"
 #include "lvdot/tracking/tracker.hpp"
@@ -193,6 +195,71 @@ TEST(TrackingBoxes, LostTrackIsRevivedWithItsId) {
   EXPECT_EQ(idAfterGap(3.0, 1.5), 1);   // 0.45 m + 2.1 s × 0.5 m/s: where it was heading
   EXPECT_EQ(idAfterGap(0.0, 1.5), 2);   // without: a new track
   EXPECT_EQ(idAfterGap(3.0, -4.0), 2);  // far from the prediction: a new person
+}
+
+// A second, weaker box 0.3 m off the person: with nms_distance it is dropped before
+// matching, so it neither starts a track nor is matched; without, it starts its own.
+TEST(TrackingBoxes, NmsDistanceDropsTheWeakerDuplicateBox) {
+  const auto tracksAfter = [](double nms_distance) {
+    TrackerConfig config;
+    config.nms_distance = nms_distance;
+    Tracker tracker(config);
+    for (int i = 0; i < 5; ++i)
+      tracker.update(frame(0.1 * i, {person(0.6, 0.3, 0.6), person(0.6, 0, 0.9)}), nullptr);
+    return tracker.tracks();
+  };
+  const std::vector<Track> suppressed = tracksAfter(0.45);
+  ASSERT_EQ(suppressed.size(), 1u);
+  EXPECT_NEAR(suppressed[0].position().y(), 0.0, 1e-9);  // the better-scoring box's
+  EXPECT_EQ(tracksAfter(0.0).size(), 2u);
+  EXPECT_EQ(tracksAfter(0.25).size(), 2u);  // 0.3 m apart: two people at this distance
+}
+
+TEST(TrackingBoxes, NmsDistanceKeepsBoxesOfAnotherClass) {
+  TrackerConfig config;
+  config.nms_distance = 0.45;
+  Tracker tracker(config);
+  tracker.update(frame(0.0, {person(0, 0.3, 0.6, "cart"), person(0, 0, 0.9)}), nullptr);
+  EXPECT_EQ(tracker.tracks().size(), 2u);
+}
+
+// A young duplicate track wins the assignment of the person's box (its prediction is
+// nearer): the box is handed to the established track beside it, which keeps its id, and
+// the young one is merged away. Before the hand-over the established track was dropped.
+TEST(TrackingBoxes, MergeHandsTheBoxToTheEstablishedTrack) {
+  TrackerConfig config;
+  config.merge_distance = 0.5;
+  Tracker tracker(config);
+  for (int i = 0; i < 10; ++i) tracker.update(frame(0.1 * i, {person(0, 0)}), nullptr);
+  tracker.update(frame(1.0, {person(0, 0), person(0.55, 0)}), nullptr);  // a duplicate, born
+  ASSERT_EQ(tracker.tracks().size(), 2u);
+  std::vector<int> out;
+  for (int i = 11; i < 14; ++i)
+    out = ids(tracker.update(frame(0.1 * i, {person(0.4, 0)}), nullptr));
+  ASSERT_EQ(tracker.tracks().size(), 1u);
+  EXPECT_EQ(tracker.tracks()[0].id(), 1);
+  EXPECT_EQ(out, std::vector<int>{1});
+}
+
+// An unseen track whose prediction walked on while its person stopped: the box beside
+// where it was last seen is inside the gate with box_gate_from_last_seen, not without.
+TEST(TrackingBoxes, BoxGateFromLastSeenCoversAPersonWhoStopped) {
+  AssociationConfig config;  // gate 1 m + 1 m/s unseen
+  TrackCandidate track;
+  track.expected.center = Eigen::Vector3d(2.0, 0, 0.85);  // predicted: walked on 2 m in 1 s
+  track.expected.size = Eigen::Vector3d(0.5, 0.5, 1.7);
+  track.last_seen = Eigen::Vector3d(0, 0, 0.85);
+  track.unseen_seconds = 0.5;  // gate 1.5 m
+  FeatureInput stopped = track.expected;
+  stopped.center = Eigen::Vector3d(0.1, 0.2, 0.85);
+  EXPECT_EQ(boxCost(config, track, stopped), kForbidden);
+  config.box_gate_from_last_seen = true;
+  EXPECT_LT(boxCost(config, track, stopped), 0.1);
+  FeatureInput aside = stopped;  // 1.6 m beside the path: outside either way
+  aside.center.y() = 1.6;
+  EXPECT_EQ(boxCost(config, track, aside), kForbidden);
+  track.last_seen = Eigen::Vector3d::Constant(std::nan(""));  // unknown: the prediction alone
+  EXPECT_EQ(boxCost(config, track, stopped), kForbidden);
 }
 
 }  // namespace

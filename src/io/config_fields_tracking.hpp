@@ -31,6 +31,9 @@ void visitTracker(TrackerConfig& c, V& v) {
   v.field("merge_distance", c.merge_distance,
           "m, of two tracks this close the one with fewer detections is dropped (0: off)",
           kNonNegative);
+  v.field("nms_distance", c.nms_distance,
+          "m, a box this close to a higher-scoring box of its class is dropped (0: off)",
+          kNonNegative);
   v.field("reid_seconds", c.reid_seconds,
           "s a dead track is kept, unreported, for a detection to revive it (0: off)",
           kNonNegative);
@@ -57,6 +60,8 @@ void visitAssociation(AssociationConfig& c, V& v) {
           "m the box gate grows per second the track is unseen", kNonNegative);
   v.field("box_gate_max", c.box_gate_max, "m, cap of the box gate", kPositive);
   v.field("box_min_iou", c.box_min_iou, "3D IoU a box pair needs (0: no IoU gate)", kUnit);
+  v.field("box_gate_from_last_seen", c.box_gate_from_last_seen,
+          "an unseen track's box distance from the segment last seen -> predicted");
   v.field("box_size_weight", c.box_size_weight,
           "cost per unit of relative size change of a box pair", kNonNegative);
 }

@@ -28,6 +28,19 @@ bool insideGates(const AssociationConfig& config, const TrackCandidate& track,
   return size_diff <= config.gate_size;
 }
 
+namespace {
+
+// Planar distance of p to the segment a–b.
+double segmentDistance(const Eigen::Vector2d& p, const Eigen::Vector2d& a,
+                       const Eigen::Vector2d& b) {
+  const Eigen::Vector2d ab = b - a;
+  const double len2 = ab.squaredNorm();
+  const double s = len2 > 0.0 ? std::clamp((p - a).dot(ab) / len2, 0.0, 1.0) : 0.0;
+  return (p - (a + s * ab)).norm();
+}
+
+}  // namespace
+
 double boxCost(const AssociationConfig& config, const TrackCandidate& track,
                const FeatureInput& detection) {
   const Eigen::Vector2d d = (detection.center - track.expected.center).head<2>();
@@ -35,7 +48,12 @@ double boxCost(const AssociationConfig& config, const TrackCandidate& track,
       std::isfinite(track.unseen_seconds) ? std::max(track.unseen_seconds, 0.0) : 0.0;
   const double gate =
       std::min(config.box_gate + config.box_gate_per_second * unseen, config.box_gate_max);
-  const double distance = d.norm();
+  const bool from_last_seen =
+      config.box_gate_from_last_seen && unseen > 0.0 && track.last_seen.allFinite();
+  const double distance =
+      from_last_seen ? segmentDistance(detection.center.head<2>(), track.last_seen.head<2>(),
+                                       track.expected.center.head<2>())
+                     : d.norm();
   if (!(distance <= gate)) return kForbidden;  // also rejects NaN
   const Box3 a{track.expected.center, track.expected.size}, b{detection.center, detection.size};
   if (config.box_min_iou > 0.0 && !(iou(a, b) >= config.box_min_iou)) return kForbidden;

@@ -130,11 +130,14 @@ ObstacleFrame Tracker::update(const DetectionFrame& frame, const Cloud* scene_cl
     meas.push_back(m);
     source.push_back(&d);
   }
+  meas = suppressDuplicates(std::move(meas), source);
 
   const bool have_scene = scene_cloud != nullptr;
   const PastScene past = have_scene ? scenes_.past(stamp, period_.seconds()) : PastScene{};
   std::vector<char> track_matched(tracks_.size(), 0), det_matched(meas.size(), 0);
-  for (const auto& [ti, dj] : matchInStages(meas, dt, stamp)) {
+  std::vector<std::pair<int, int>> pairs = matchInStages(meas, dt, stamp);
+  handOver(pairs, meas);
+  for (const auto& [ti, dj] : pairs) {
     tracks_[ti].update(meas[dj], stamp);
     classify(tracks_[ti], *source[dj], meas[dj], past, have_scene, stamp);
     track_matched[ti] = det_matched[dj] = 1;

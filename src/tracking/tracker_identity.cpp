@@ -7,6 +7,38 @@
 // revived.
 namespace lvdot {
 
+// Non-maximum suppression by planar distance, per class: the best-scoring box of a cluster
+// stays (on a tie the earlier), the order of the rest is kept. `source` follows `meas`.
+std::vector<Measurement> Tracker::suppressDuplicates(std::vector<Measurement> meas,
+                                                     std::vector<const Detection*>& source) const {
+  if (!(config_.nms_distance > 0.0) || meas.size() < 2) return meas;
+  std::vector<std::size_t> by_score(meas.size());
+  for (std::size_t i = 0; i < meas.size(); ++i) by_score[i] = i;
+  std::stable_sort(by_score.begin(), by_score.end(),
+                   [&](std::size_t a, std::size_t b) { return meas[a].score > meas[b].score; });
+  std::vector<char> keep(meas.size(), 0);
+  std::vector<std::size_t> kept;
+  for (const std::size_t i : by_score) {
+    bool duplicate = false;
+    for (const std::size_t k : kept) {
+      const double d = (meas[i].box.center - meas[k].box.center).head<2>().norm();
+      if (meas[i].cls == meas[k].cls && d < config_.nms_distance) duplicate = true;
+    }
+    if (duplicate) continue;
+    keep[i] = 1;
+    kept.push_back(i);
+  }
+  std::vector<Measurement> out;
+  std::vector<const Detection*> out_source;
+  for (std::size_t i = 0; i < meas.size(); ++i) {
+    if (!keep[i]) continue;
+    out.push_back(std::move(meas[i]));
+    out_source.push_back(source[i]);
+  }
+  source = std::move(out_source);
+  return out;
+}
+
 // Removes the flagged tracks, keeping `matched` (one flag per track) in step.
 void Tracker::dropTracks(const std::vector<char>& drop, std::vector<char>& matched) {
   std::size_t alive = 0;
@@ -20,6 +52,36 @@ void Tracker::dropTracks(const std::vector<char>& drop, std::vector<char>& match
   }
   tracks_.erase(tracks_.begin() + static_cast<std::ptrdiff_t>(alive), tracks_.end());
   matched.resize(alive);
+}
+
+// A box matched to a young track but lying within merge_distance of an unmatched track
+// with more detections goes to that one (the closest such), and the young track is left
+// unmatched for mergeDuplicates to drop: of two tracks on one person the established
+// identity survives, whichever won this frame's assignment.
+void Tracker::handOver(std::vector<std::pair<int, int>>& pairs,
+                       const std::vector<Measurement>& meas) const {
+  if (!(config_.merge_distance > 0.0)) return;
+  std::vector<char> taken(tracks_.size(), 0);
+  for (const auto& p : pairs) taken[static_cast<std::size_t>(p.first)] = 1;
+  for (auto& [ti, dj] : pairs) {
+    const Eigen::Vector3d& c = meas[static_cast<std::size_t>(dj)].box.center;
+    int best = -1;
+    double best_d = config_.merge_distance;
+    for (std::size_t k = 0; k < tracks_.size(); ++k) {
+      if (taken[k] || tracks_[k].hits() <= tracks_[static_cast<std::size_t>(ti)].hits()) continue;
+      const std::string& cls = tracks_[k].expected().cls;
+      if (!cls.empty() && !meas[static_cast<std::size_t>(dj)].cls.empty() &&
+          cls != meas[static_cast<std::size_t>(dj)].cls)
+        continue;
+      const double d = (tracks_[k].position() - c).head<2>().norm();
+      if (d < best_d) best = static_cast<int>(k), best_d = d;
+    }
+    if (best < 0) continue;
+    taken[static_cast<std::size_t>(ti)] = 0;
+    taken[static_cast<std::size_t>(best)] = 1;
+    ti = best;
+  }
+  std::sort(pairs.begin(), pairs.end());
 }
 
 // Of two tracks on one object the one matched this frame stays (both matched: the one with

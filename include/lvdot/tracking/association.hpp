@@ -3,6 +3,7 @@
 // let every detection pick its best track greedily, so two detections could take one
 // track; here the summed cost 1 - similarity is minimised by the Hungarian method.
 #include <Eigen/Core>
+#include <limits>
 #include <utility>
 #include <vector>
 
@@ -36,6 +37,11 @@ struct AssociationConfig {
   double box_gate_max = 2.0;         // m
   double box_min_iou = 0.0;
   double box_size_weight = 0.5;
+  // Measure a box's distance to an unseen track from the nearest point of the segment
+  // between where it was last seen and where its prediction has it: the person walked on as
+  // predicted, stopped, or anything between. A young track's velocity, from a few noisy
+  // boxes, can be wrong by metres a second, and people stop at doors and each other.
+  bool box_gate_from_last_seen = false;
 };
 
 // What the association needs to know of a track.
@@ -43,6 +49,7 @@ struct TrackCandidate {
   FeatureInput expected;        // predicted centre, smoothed size, last len and std
   double speed = 0.0;           // m/s
   double unseen_seconds = 0.0;  // since the track's last match
+  Eigen::Vector3d last_seen = Eigen::Vector3d::Constant(std::numeric_limits<double>::quiet_NaN());
 };
 
 constexpr double kForbidden = 1e9;

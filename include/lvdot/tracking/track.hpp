@@ -48,6 +48,8 @@ class Track {
   double lastHit() const { return last_hit_; }             // stamp of the last detection
   double meanScore() const { return score_sum_ / hits_; }  // of its detections so far
   Eigen::Vector3d position() const { return filter_.position(); }
+  // The filter's position right after its last detection.
+  Eigen::Vector3d lastSeen() const { return fixes_.empty() ? position() : fixes_.back().position; }
   Eigen::Vector3d velocity() const { return filter_.velocity(); }
   Eigen::Vector3d acceleration() const { return filter_.acceleration(); }
   // The slope of the filter's positions after its updates of the last path_window_s (least

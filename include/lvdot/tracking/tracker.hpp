@@ -57,9 +57,16 @@ struct TrackerConfig {
   double birth_clearance = 0.0;
   // Two live tracks whose centres come this close (planar, m) follow one object: a
   // duplicate box kept the second one alive, and the two would take turns on the person.
-  // The one with fewer detections (then the younger) is dropped. Two people's centres stay
-  // apart by their bodies' width (0.4 m and more). 0: off.
+  // The one not matched this frame, else the one with fewer detections, is dropped; and
+  // before that, a box matched to a track that lies this close to an unmatched track with
+  // more detections is handed to that one: the established identity stays. Two people's
+  // centres stay apart by their bodies' width (0.4 m and more). 0: off.
   double merge_distance = 0.0;
+  // Boxes of one class whose centres lie this close (planar, m) to a higher-scoring box of
+  // the frame are its duplicates and dropped before matching (non-maximum suppression by
+  // distance): a second box on one person would otherwise feed a second track, or pull a
+  // coasting neighbour's track onto that person. 0: off.
+  double nms_distance = 0.0;
   // A track that has died (max_coast_seconds unseen) is kept, unreported, this many seconds
   // longer: a detection no live track takes and that would start a track is first matched
   // against these lost tracks (the box gate, grown with the time unseen), and a match
@@ -74,7 +81,7 @@ struct TrackerConfig {
 
 // What the association needs to know of a track at `stamp`.
 inline TrackCandidate candidateOf(const Track& t, double stamp) {
-  return TrackCandidate{t.expected(), t.velocity().norm(), stamp - t.lastHit()};
+  return TrackCandidate{t.expected(), t.velocity().norm(), stamp - t.lastHit(), t.lastSeen()};
 }
 
 class Tracker {
@@ -98,6 +105,10 @@ class Tracker {
   std::vector<std::pair<int, int>> matchInStages(const std::vector<Measurement>& meas, double dt,
                                                  double stamp) const;
   bool clearForBirth(const Measurement& m) const;
+  std::vector<Measurement> suppressDuplicates(std::vector<Measurement> meas,
+                                              std::vector<const Detection*>& source) const;
+  void handOver(std::vector<std::pair<int, int>>& pairs,
+                const std::vector<Measurement>& meas) const;
   void mergeDuplicates(std::vector<char>& matched);
   void dropTracks(const std::vector<char>& drop, std::vector<char>& matched);
   std::vector<std::pair<int, int>> reidentify(const std::vector<Measurement>& meas,
