@@ -14,6 +14,7 @@
 #include "lvdot_ros/pointcloud.hpp"
 #include "lvdot_ros/reorder_buffer.hpp"
 #include "lvdot_ros/tf_poses.hpp"
+#include "pointcloud_times.hpp"
 
 namespace lvdot::ros1 {
 
@@ -96,7 +97,11 @@ SensorMessage BagReader::Impl::convert(Stream stream, const detail::RawMessage& 
   switch (stream.role) {
     case Role::kLidar:
       check(sameDefinition<msg::PointCloud2>(raw));
-      return toLidarScan(detail::decode<msg::PointCloud2>(raw), topic, options.lidar_times);
+      // A ROS1 cloud is read where it lies in the chunk, as images are.
+      if (raw.encoding == detail::Encoding::kCdr)
+        return toLidarScan(detail::decode<msg::PointCloud2>(raw), topic, options.lidar_times);
+      return detail::toLidarScan(detail::readCloud(raw.bytes, raw.size, topic), topic,
+                                 options.lidar_times);
     case Role::kLivox: {
       auto it = livox.find(raw.connection);
       const bool cdr = raw.encoding == detail::Encoding::kCdr;

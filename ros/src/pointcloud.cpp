@@ -6,6 +6,7 @@
 #include <limits>
 
 #include "pointcloud_times.hpp"
+#include "wire_cursor.hpp"
 
 namespace lvdot::ros1 {
 
@@ -20,7 +21,7 @@ struct Field {
   throw ConversionError("PointCloud2 on " + topic + ": " + what);
 }
 
-Field findField(const msg::PointCloud2& cloud, const std::string& name, const std::string& topic) {
+Field findField(const detail::CloudView& cloud, const std::string& name, const std::string& topic) {
   for (const msg::PointField& f : cloud.fields) {
     if (f.name != name.c_str()) continue;
     if (f.datatype != msg::PointField::FLOAT32 && f.datatype != msg::PointField::FLOAT64)
@@ -59,41 +60,107 @@ float load(const std::uint8_t* p, const Field& f) {
   return v;
 }
 
-void checkLayout(const msg::PointCloud2& cloud, const std::string& topic) {
+void checkLayout(const detail::CloudView& cloud, const std::string& topic) {
   const std::uint64_t row = std::uint64_t{cloud.width} * cloud.point_step;
   if (cloud.row_step < row)
     fail(topic, "row_step " + std::to_string(cloud.row_step) + " is shorter than " +
                     std::to_string(cloud.width) + " points of " + std::to_string(cloud.point_step) +
                     " bytes");
   const std::uint64_t need = std::uint64_t{cloud.height - 1} * cloud.row_step + row;
-  if (cloud.data.size() < need)
-    fail(topic, std::to_string(cloud.data.size()) + " bytes of data, " +
-                    std::to_string(cloud.width) + "x" + std::to_string(cloud.height) +
-                    " points need " + std::to_string(need));
+  if (cloud.size < need)
+    fail(topic, std::to_string(cloud.size) + " bytes of data, " + std::to_string(cloud.width) +
+                    "x" + std::to_string(cloud.height) + " points need " + std::to_string(need));
+}
+
+// The common layout, float32 x, y, z side by side in host order: each point's 12 bytes
+// copied as they are, without a per-field branch.
+bool packedXyz(const Field& x, const Field& y, const Field& z) {
+  return !x.is_double && !y.is_double && !z.is_double && y.offset == x.offset + 4 &&
+         z.offset == x.offset + 8;
 }
 
 }  // namespace
 
-LidarScan toLidarScan(const msg::PointCloud2& cloud, const std::string& topic,
+namespace detail {
+
+CloudView viewOf(const msg::PointCloud2& cloud) {
+  CloudView view;
+  view.stamp = cloud.header.stamp;
+  view.height = cloud.height;
+  view.width = cloud.width;
+  view.fields.assign(cloud.fields.begin(), cloud.fields.end());
+  view.is_bigendian = cloud.is_bigendian != 0;
+  view.point_step = cloud.point_step;
+  view.row_step = cloud.row_step;
+  view.data = cloud.data.data();
+  view.size = cloud.data.size();
+  return view;
+}
+
+CloudView readCloud(const std::uint8_t* bytes, std::size_t size, const std::string& topic) {
+  WireCursor in(bytes, size, "PointCloud2", topic);
+  CloudView view;
+  in.u32("header.seq");
+  view.stamp.sec = in.u32("header.stamp");
+  view.stamp.nsec = in.u32("header.stamp");
+  in.text("header.frame_id");
+  view.height = in.u32("height");
+  view.width = in.u32("width");
+  const std::uint32_t n = in.u32("fields");
+  constexpr std::size_t kFieldBytes = 13;  // the least a field takes: "", offset, type, count
+  if (n > in.left() / kFieldBytes) in.overrun("fields");  // before allocating for them
+  view.fields.resize(n);
+  for (msg::PointField& f : view.fields) {
+    const std::string name = in.text("fields");
+    f.name.assign(name.begin(), name.end());
+    f.offset = in.u32("fields");
+    f.datatype = in.u8("fields");
+    f.count = in.u32("fields");
+  }
+  view.is_bigendian = in.u8("is_bigendian") != 0;
+  view.point_step = in.u32("point_step");
+  view.row_step = in.u32("row_step");
+  view.data = in.bytes(view.size, "data");
+  in.u8("is_dense");
+  return view;
+}
+
+LidarScan toLidarScan(const CloudView& cloud, const std::string& topic,
                       const PointTimeOptions& times) {
   if (cloud.is_bigendian) fail(topic, "big-endian clouds are not supported");
   const Field x = findField(cloud, "x", topic);
   const Field y = findField(cloud, "y", topic);
   const Field z = findField(cloud, "z", topic);
   LidarScan scan;
-  scan.stamp = toSeconds(cloud.header.stamp);
+  scan.stamp = toSeconds(cloud.stamp);
   if (cloud.width == 0 || cloud.height == 0) return scan;
   checkLayout(cloud, topic);
-  scan.points.reserve(std::size_t{cloud.width} * cloud.height);
+  static_assert(sizeof(Point) == 3 * sizeof(float));
+  const bool packed = packedXyz(x, y, z);
+  scan.points.resize(std::size_t{cloud.width} * cloud.height);
+  Point* out = scan.points.data();
   for (std::uint32_t r = 0; r < cloud.height; ++r) {
-    const std::uint8_t* row = cloud.data.data() + std::size_t{r} * cloud.row_step;
+    const std::uint8_t* row = cloud.data + std::size_t{r} * cloud.row_step;
+    if (packed) {
+      const std::uint8_t* p = row + x.offset;
+      for (std::uint32_t c = 0; c < cloud.width; ++c, p += cloud.point_step)
+        std::memcpy((out++)->data(), p, sizeof(Point));
+      continue;
+    }
     for (std::uint32_t c = 0; c < cloud.width; ++c) {
       const std::uint8_t* p = row + std::size_t{c} * cloud.point_step;
-      scan.points.emplace_back(load(p, x), load(p, y), load(p, z));
+      *out++ = Point(load(p, x), load(p, y), load(p, z));
     }
   }
-  scan.times = detail::pointTimes(cloud, topic, times);
+  scan.times = pointTimes(cloud, topic, times);
   return scan;
+}
+
+}  // namespace detail
+
+LidarScan toLidarScan(const msg::PointCloud2& cloud, const std::string& topic,
+                      const PointTimeOptions& times) {
+  return detail::toLidarScan(detail::viewOf(cloud), topic, times);
 }
 
 msg::PointCloud2 toPointCloud2(const LidarScan& scan, const std::string& frame_id) {

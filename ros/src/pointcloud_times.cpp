@@ -53,20 +53,20 @@ std::size_t sizeOf(std::uint8_t type) {
   return type <= 8 ? sizes[type] : 0;
 }
 
-const PF* byName(const msg::PointCloud2& cloud, const std::string& name) {
+const PF* byName(const CloudView& cloud, const std::string& name) {
   for (const PF& f : cloud.fields)
     if (f.name == name.c_str()) return &f;
   return nullptr;
 }
 
-void checkField(const msg::PointCloud2& cloud, const PF& f, const std::string& topic) {
+void checkField(const CloudView& cloud, const PF& f, const std::string& topic) {
   if (std::uint64_t{f.offset} + sizeOf(f.datatype) > cloud.point_step)
     fail(topic, "time field '" + toStd(f.name) + "' at offset " + std::to_string(f.offset) +
                     " ends past point_step " + std::to_string(cloud.point_step));
 }
 
 // The seconds field of a time_sec + time_nsec pair gets its nanoseconds.
-TimeField pairOf(const msg::PointCloud2& cloud, const PF& sec, const std::string& topic) {
+TimeField pairOf(const CloudView& cloud, const PF& sec, const std::string& topic) {
   const PF* nsec = byName(cloud, "time_nsec");
   if (!nsec) fail(topic, "time field 'time_sec' without 'time_nsec'");
   if (nsec->datatype != PF::UINT32 && nsec->datatype != PF::INT32)
@@ -76,7 +76,7 @@ TimeField pairOf(const msg::PointCloud2& cloud, const PF& sec, const std::string
 }
 
 // A field named in the configuration: its datatype says what it holds.
-TimeField named(const msg::PointCloud2& cloud, const std::string& name, const std::string& topic) {
+TimeField named(const CloudView& cloud, const std::string& name, const std::string& topic) {
   const PF* f = byName(cloud, name);
   if (!f) fail(topic, "no time field '" + name + "' (lidar.time_field)");
   if (name == "time_sec") return pairOf(cloud, *f, topic);
@@ -94,7 +94,7 @@ TimeField named(const msg::PointCloud2& cloud, const std::string& name, const st
   }
 }
 
-std::optional<TimeField> recognise(const msg::PointCloud2& cloud, const std::string& topic) {
+std::optional<TimeField> recognise(const CloudView& cloud, const std::string& topic) {
   for (const Known& k : kKnown) {
     const PF* f = byName(cloud, k.name);
     if (!f) continue;
@@ -167,7 +167,7 @@ bool readFloat64(std::vector<double>& raw, double stamp, const std::string& topi
 
 }  // namespace
 
-std::vector<double> pointTimes(const msg::PointCloud2& cloud, const std::string& topic,
+std::vector<double> pointTimes(const CloudView& cloud, const std::string& topic,
                                const PointTimeOptions& options) {
   if (!options.enabled) return {};
   const std::optional<TimeField> time =
@@ -178,11 +178,11 @@ std::vector<double> pointTimes(const msg::PointCloud2& cloud, const std::string&
   std::vector<double> raw;
   raw.reserve(std::size_t{cloud.width} * cloud.height);
   for (std::uint32_t r = 0; r < cloud.height; ++r) {
-    const std::uint8_t* row = cloud.data.data() + std::size_t{r} * cloud.row_step;
+    const std::uint8_t* row = cloud.data + std::size_t{r} * cloud.row_step;
     for (std::uint32_t c = 0; c < cloud.width; ++c)
       raw.push_back(rawTime(row + std::size_t{c} * cloud.point_step, *time));
   }
-  const double stamp = toSeconds(cloud.header.stamp);
+  const double stamp = toSeconds(cloud.stamp);
   const std::string name = toStd(time->field->name);
   const bool absolute = time->unit == Unit::kSecNsec ||
                         (time->unit == Unit::kFloat64 && readFloat64(raw, stamp, topic, name));
