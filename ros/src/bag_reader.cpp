@@ -15,6 +15,7 @@
 #include "lvdot_ros/reorder_buffer.hpp"
 #include "lvdot_ros/tf_poses.hpp"
 #include "pointcloud_times.hpp"
+#include "reused_buffers.hpp"
 
 namespace lvdot::ros1 {
 
@@ -74,6 +75,7 @@ struct BagReader::Impl {
   std::map<std::string, TopicCounts> counts;
   std::map<const detail::Connection*, LivoxDecoder> livox;  // by connection: its definition
   std::optional<TfPoses> tf;
+  detail::DepthBuffers depth_buffers;
   ReorderBuffer buffer;
   double begin = 0.0, end = 0.0, now = 0.0;
   bool ended = false, finished = false;
@@ -115,7 +117,9 @@ SensorMessage BagReader::Impl::convert(Stream stream, const detail::RawMessage& 
     }
     case Role::kDepth: {
       check(sameDefinition<msg::Image>(raw));
-      DepthFrame frame = toDepthFrame(imageOf(raw), topic, options.depth_scale);
+      const ImageView image = imageOf(raw);
+      DepthFrame frame = toDepthFrame(image, topic, options.depth_scale,
+                                      depth_buffers.take(image.height, image.width, image.size));
       frame.camera = stream.camera;
       return frame;
     }

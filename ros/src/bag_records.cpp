@@ -55,10 +55,10 @@ bool RecordScanner::loadChunk(const Record& record) {
       std::min<std::uint64_t>(record.data_len, file_.size() - chunk_start_);
   chunk_cut_ = available < record.data_len;
   if (available > kMaxChunk) return fail("corrupt chunk length" + at);
-  // Not zero-filled first: every byte is read or decompressed into it.
+  // Every byte is read or decompressed into it, so a reused buffer leaks nothing.
   if (kind == "none") {
     chunk_size_ = available;
-    chunk_.reset(new std::uint8_t[chunk_size_]);
+    chunk_ = buffers_.take(chunk_size_);
     if (!file_.read(available, chunk_.get())) return false;
   } else if (kind == "lz4" || kind == "bz2") {
     // A compressed chunk cannot be read in part.
@@ -66,7 +66,7 @@ bool RecordScanner::loadChunk(const Record& record) {
     std::vector<std::uint8_t> packed;
     if (!file_.read(available, packed)) return false;
     chunk_size_ = size;
-    chunk_.reset(new std::uint8_t[chunk_size_]);
+    chunk_ = buffers_.take(chunk_size_);
     if (!decompress(kind, packed, size, chunk_.get()))
       return fail("corrupt " + kind + " chunk" + at);
   } else {

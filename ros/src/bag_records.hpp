@@ -11,6 +11,7 @@
 
 #include "bag_format.hpp"
 #include "bag_source.hpp"
+#include "reused_buffers.hpp"
 
 namespace lvdot::ros1::detail {
 
@@ -61,6 +62,7 @@ class RecordScanner {
   // The current chunk's records, uncompressed; a new buffer for each chunk, since messages
   // handed out keep theirs.
   std::shared_ptr<std::uint8_t[]> chunk_;
+  ChunkBuffers buffers_;  // chunk_ is taken from these
   std::size_t chunk_size_ = 0;
   std::size_t chunk_pos_ = 0;
   std::uint64_t chunk_start_ = 0;   // file offset of the chunk's data

@@ -56,11 +56,12 @@ ImageView viewOf(const msg::Image& image) {
           image.data.size()};
 }
 
-DepthFrame toDepthFrame(const ImageView& image, const std::string& topic, double depth_scale) {
+DepthFrame toDepthFrame(const ImageView& image, const std::string& topic, double depth_scale,
+                        cv::Mat into) {
   try {
     return decodeDepth(image.encoding, static_cast<int>(image.width),
                        static_cast<int>(image.height), image.step, image.data, image.size,
-                       image.big_endian, image.stamp, depth_scale);
+                       image.big_endian, image.stamp, depth_scale, std::move(into));
   } catch (const DepthFormatError& e) {
     throw ConversionError("Image on " + topic + ": " + e.what());
   }

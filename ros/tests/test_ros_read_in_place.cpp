@@ -1,6 +1,7 @@
 // The bag reader's cheaper paths give what the plain ones give: a PointCloud2 read in place
 // from its serialized bytes is the deserialized message's scan, field by field; a message
-// cut short is a ConversionError naming the topic.
+// cut short is a ConversionError naming the topic; reused depth and chunk buffers are
+// handed out again only once nobody holds them.
 #include <gtest/gtest.h>
 
 #include <cstring>
@@ -8,6 +9,7 @@
 
 #include "lvdot_ros/pointcloud.hpp"
 #include "pointcloud_times.hpp"
+#include "reused_buffers.hpp"
 
 namespace lvdot::ros1 {
 namespace {
@@ -97,6 +99,43 @@ TEST(RosReadInPlace, ShortCloudNamesTheTopic) {
   const std::uint32_t n = 0xffffffffu;
   std::memcpy(huge.data() + count_at, &n, 4);
   EXPECT_THROW(detail::readCloud(huge.data(), huge.size(), "/lidar"), ConversionError);
+}
+
+TEST(RosReadInPlace, DepthBufferIsReusedOnlyOnceReleased) {
+  detail::DepthBuffers buffers;
+  cv::Mat a = buffers.take(4, 6, 48);
+  ASSERT_EQ(a.rows, 4);
+  ASSERT_EQ(a.cols, 6);
+  ASSERT_EQ(a.type(), CV_32FC1);
+  cv::Mat b = buffers.take(4, 6, 48);
+  EXPECT_NE(a.data, b.data);  // `a` is held
+  const std::uint8_t* was = a.data;
+  a.release();
+  EXPECT_EQ(buffers.take(4, 6, 48).data, was);  // free again
+  EXPECT_NE(buffers.take(3, 6, 36).data, was);  // another size: a new one
+  EXPECT_TRUE(buffers.take(4, 6, 47).empty());  // more pixels than the data has
+  EXPECT_TRUE(buffers.take(0, 6, 48).empty());
+  EXPECT_TRUE(buffers.take(0xffffffffu, 0xffffffffu, 100).empty());
+  cv::Mat shared = b;  // a second holder of `b`
+  b.release();
+  EXPECT_NE(buffers.take(4, 6, 48).data, shared.data);
+}
+
+TEST(RosReadInPlace, ChunkBufferIsReusedOnlyOnceReleased) {
+  detail::ChunkBuffers buffers;
+  auto a = buffers.take(1000);
+  std::weak_ptr<std::uint8_t[]> watch = a;
+  auto b = buffers.take(1000);
+  EXPECT_NE(a.get(), b.get());
+  const std::uint8_t* was = a.get();
+  a.reset();
+  EXPECT_TRUE(watch.expired());             // a handed-out buffer's own count, not the pool's
+  EXPECT_EQ(buffers.take(800).get(), was);  // large enough
+  EXPECT_NE(buffers.take(2000).get(), was);
+  {
+    auto held = buffers.take(1000);
+    EXPECT_NE(held.get(), b.get());
+  }
 }
 
 }  // namespace

@@ -75,7 +75,7 @@ void decodeNative16(const std::uint8_t* data, std::size_t step, double depth_sca
 
 DepthFrame decodeDepth(const std::string& encoding, int width, int height, std::size_t step,
                        const std::uint8_t* data, std::size_t size, bool big_endian, double stamp,
-                       double depth_scale) {
+                       double depth_scale, cv::Mat into) {
   const std::size_t bpp = bytesPerPixel(encoding);
   checkLayout(width, height, step, data, size, bpp);
   if (bpp == 2 && !(depth_scale > 0.0 && std::isfinite(depth_scale)))
@@ -84,7 +84,8 @@ DepthFrame decodeDepth(const std::string& encoding, int width, int height, std::
   const bool swap = big_endian != (std::endian::native == std::endian::big);
   DepthFrame frame;
   frame.stamp = stamp;
-  frame.depth.create(height, width, CV_32FC1);
+  frame.depth = std::move(into);
+  frame.depth.create(height, width, CV_32FC1);  // kept when it has that size and type
   const auto scale = static_cast<float>(depth_scale);
   if (bpp == 2 && !swap && std::isfinite(scale * 65535.0f)) {
     decodeNative16(data, step, depth_scale, frame.depth);

@@ -26,10 +26,12 @@ inline constexpr double kDefaultDepthScale = 0.001;
 // `big_endian` data is byte-swapped on little-endian hosts. NaN, ±inf and negative
 // depths become 0 (no return). Throws DepthFormatError for an unsupported encoding, a
 // non-positive width or height, a step shorter than a row, or fewer than step · height
-// bytes.
+// bytes. `into`, when it is height × width CV_32FC1, is decoded into instead of a new
+// buffer (a caller's reused one: fresh memory costs a page fault per 4 kB); nobody else may
+// hold it.
 DepthFrame decodeDepth(const std::string& encoding, int width, int height, std::size_t step,
                        const std::uint8_t* data, std::size_t size, bool big_endian, double stamp,
-                       double depth_scale = kDefaultDepthScale);
+                       double depth_scale = kDefaultDepthScale, cv::Mat into = {});
 
 // Throws DepthFormatError when the frame is not CV_32FC1 or its size differs from the
 // camera's (the message gives both sizes), or when the camera is not valid.

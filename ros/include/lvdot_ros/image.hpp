@@ -24,9 +24,9 @@ struct ImageView {
 ImageView viewOf(const msg::Image& image);
 
 // 16UC1 (units of `depth_scale` metres) or 32FC1 (metres) through decodeDepth; its
-// DepthFormatError comes back as a ConversionError naming `topic`.
+// DepthFormatError comes back as a ConversionError naming `topic`. `into`: as decodeDepth's.
 DepthFrame toDepthFrame(const ImageView& image, const std::string& topic,
-                        double depth_scale = kDefaultDepthScale);
+                        double depth_scale = kDefaultDepthScale, cv::Mat into = {});
 DepthFrame toDepthFrame(const msg::Image& image, const std::string& topic,
                         double depth_scale = kDefaultDepthScale);
 
