@@ -4,7 +4,6 @@
 #include <cmath>
 #include <cstring>
 #include <utility>
-#include <vector>
 
 namespace lvdot {
 
@@ -56,18 +55,22 @@ float cleanMetres(float z) {
   return std::isfinite(z) && z > 0.0f ? z : 0.0f;
 }
 
-// The common case (a D435i's 16UC1 in host order) in a loop the compiler vectorizes: each
-// row is copied to an aligned buffer first (a row in a bag need not be 2-byte aligned), and
-// a unit count times a positive scale that cannot overflow needs no check (0 stays 0,
-// "no return").
+// The common case (a D435i's 16UC1 in host order) in a loop the compiler vectorizes:
+// memcpy reads each pixel where it lies (a row in a bag need not be 2-byte aligned) as an
+// unaligned load, with no copy of the row first, and a unit count times a positive scale
+// that cannot overflow needs no check (0 stays 0, "no return").
 void decodeNative16(const std::uint8_t* data, std::size_t step, double depth_scale,
                     cv::Mat& depth) {
-  std::vector<std::uint16_t> row(static_cast<std::size_t>(depth.cols));
   const auto scale = static_cast<float>(depth_scale);
+  const auto cols = static_cast<std::size_t>(depth.cols);
   for (int v = 0; v < depth.rows; ++v) {
-    std::memcpy(row.data(), data + static_cast<std::size_t>(v) * step, row.size() * 2);
+    const std::uint8_t* in = data + static_cast<std::size_t>(v) * step;
     float* out = depth.ptr<float>(v);
-    for (std::size_t u = 0; u < row.size(); ++u) out[u] = static_cast<float>(row[u]) * scale;
+    for (std::size_t u = 0; u < cols; ++u) {
+      std::uint16_t units;
+      std::memcpy(&units, in + 2 * u, sizeof units);
+      out[u] = static_cast<float>(units) * scale;
+    }
   }
 }
 
