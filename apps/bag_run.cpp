@@ -1,7 +1,6 @@
 #include "bag_run.hpp"
 
 #include <chrono>
-#include <ctime>
 #include <filesystem>
 #include <iostream>
 #include <memory>
@@ -83,18 +82,10 @@ std::vector<std::array<int, 2>> colorSizes(const SensorRig& rig) {
   return sizes;
 }
 
-// CPU time of the calling thread: reading's cost, without the time another process or
-// thread held the core.
-double threadCpuSeconds() {
-  timespec t{};
-  clock_gettime(CLOCK_THREAD_CPUTIME_ID, &t);
-  return static_cast<double>(t.tv_sec) + static_cast<double>(t.tv_nsec) * 1e-9;
-}
-
 struct BagRun {
   long frames = 0;
   double read_seconds = 0.0;      // reading and decoding the bag (on the prefetch thread)
-  double read_cpu_seconds = 0.0;  // the same in that thread's CPU time (not preempted time)
+  double read_cpu_seconds = 0.0;  // that thread's CPU time (not preempted time)
   double first_stamp = 0.0, last_stamp = 0.0;
   std::string error;
 };
@@ -144,19 +135,17 @@ BagRunResult runBagFile(const BagRunOptions& o, const FramesCallback& on_frames,
   try {
     // The bag is read and decoded on a second thread; progress travels with each message.
     using Item = std::pair<SensorMessage, double>;
-    // Its time is summed on that thread and read once the thread has ended.
+    // Its times are taken on that thread and read once the thread has ended.
     Prefetch<Item> messages(
         [&reader, &run]() -> std::optional<Item> {
           const auto start = std::chrono::steady_clock::now();
-          const double cpu_start = threadCpuSeconds();
           auto m = reader.next();
           run.read_seconds +=
               std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
-          run.read_cpu_seconds += threadCpuSeconds() - cpu_start;
           if (!m) return std::nullopt;
           return Item{std::move(*m), reader.progress()};
         },
-        32);
+        32, &run.read_cpu_seconds);
     while (auto item = messages.next()) {
       const SensorMessage* msg = &item->first;
       const double stamp = stampOf(*msg);

@@ -3,6 +3,7 @@
 // bounded queue, while the caller's thread runs the pipeline. Order is kept, so results
 // are the same as reading inline; an exception of the source is rethrown in order.
 #include <condition_variable>
+#include <ctime>
 #include <deque>
 #include <exception>
 #include <mutex>
@@ -14,10 +15,18 @@ namespace lvdot::cli {
 template <class T>
 class Prefetch {
  public:
-  // `source()` returns std::optional<T>; none ends the stream.
+  // `source()` returns std::optional<T>; none ends the stream. When the thread ends (at
+  // the end of the stream, an exception, or destruction), `*cpu_seconds` gets its CPU time:
+  // the source's, with the queue's handoffs; timing each call instead would cost a system
+  // call per call (CLOCK_THREAD_CPUTIME_ID has no vDSO path), as much as a small message.
   template <class Source>
-  Prefetch(Source source, std::size_t capacity) : capacity_(capacity) {
-    worker_ = std::thread([this, source]() mutable { produce(source); });
+  Prefetch(Source source, std::size_t capacity, double* cpu_seconds = nullptr)
+      : capacity_(capacity), cpu_seconds_(cpu_seconds) {
+    worker_ = std::thread([this, source]() mutable {
+      const double start = threadCpuSeconds();
+      produce(source);
+      if (cpu_seconds_) *cpu_seconds_ = threadCpuSeconds() - start;  // read after the join
+    });
   }
   ~Prefetch() {
     {
@@ -63,7 +72,16 @@ class Prefetch {
     changed_.notify_all();
   }
 
+  // CPU time of the calling thread: without the time another process or thread held the
+  // core.
+  static double threadCpuSeconds() {
+    timespec t{};
+    clock_gettime(CLOCK_THREAD_CPUTIME_ID, &t);
+    return static_cast<double>(t.tv_sec) + static_cast<double>(t.tv_nsec) * 1e-9;
+  }
+
   std::size_t capacity_;
+  double* cpu_seconds_;
   std::mutex mutex_;
   std::condition_variable changed_;
   std::deque<T> queue_;
