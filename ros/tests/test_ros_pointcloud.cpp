@@ -7,20 +7,14 @@
 #include <limits>
 
 #include "lvdot_ros/pointcloud.hpp"
+#include "point_field.hpp"
 
 using namespace lvdot;
 using namespace lvdot::ros1;
 
 namespace {
 
-msg::PointField field(const char* name, std::uint32_t offset, std::uint8_t type) {
-  msg::PointField f;
-  f.name = name;
-  f.offset = offset;
-  f.datatype = type;
-  f.count = 1;
-  return f;
-}
+using lvdot::ros1::test_util::field;
 
 template <typename T>
 void put(msg::PointCloud2& c, std::size_t at, T value) {

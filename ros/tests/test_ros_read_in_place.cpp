@@ -8,20 +8,14 @@
 #include <vector>
 
 #include "lvdot_ros/pointcloud.hpp"
+#include "point_field.hpp"
 #include "pointcloud_times.hpp"
 #include "reused_buffers.hpp"
 
 namespace lvdot::ros1 {
 namespace {
 
-msg::PointField field(const char* name, std::uint32_t offset, std::uint8_t type) {
-  msg::PointField f;
-  f.name = name;
-  f.offset = offset;
-  f.datatype = type;
-  f.count = 1;
-  return f;
-}
+using test_util::field;
 
 // Points of `step` bytes with x, y, z at the given offsets (FLOAT64 when `doubles`), a
 // Velodyne-style `time` field, rows padded by 4 bytes.
