@@ -2,8 +2,8 @@
 // Puts messages that a bag holds in receive-time order into header-stamp order, holding
 // each for a bounded window of bag time.
 #include <cstdint>
+#include <deque>
 #include <optional>
-#include <vector>
 
 #include "lvdot/core/messages.hpp"
 
@@ -37,7 +37,9 @@ class ReorderBuffer {
   };
 
   double window_;
-  std::vector<Entry> heap_;  // a min-heap by (stamp, seq) under Later
+  // A min-heap by (stamp, seq) under Later; a deque, as growing it moves no entry (a
+  // DepthFrame's cv::Mat is not nothrow-movable, so a vector would copy them all).
+  std::deque<Entry> heap_;
   std::uint64_t seq_ = 0;
   std::optional<double> released_;  // stamp of the last message out
 };
