@@ -59,8 +59,8 @@ class RecordScanner {
   bool fail(const std::string& what);
 
   RecordFile file_;
-  // The current chunk's records, uncompressed; a new buffer for each chunk, since messages
-  // handed out keep theirs.
+  // The current chunk's records, uncompressed: a buffer of its own for each chunk, since
+  // messages handed out keep theirs; a chunk's buffer is reused once none of them is held.
   std::shared_ptr<std::uint8_t[]> chunk_;
   ChunkBuffers buffers_;  // chunk_ is taken from these
   std::size_t chunk_size_ = 0;

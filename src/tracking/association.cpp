@@ -76,9 +76,7 @@ Eigen::MatrixXd associationCost(const AssociationConfig& config,
     const Eigen::Vector3d& anchor = tracks[i].expected.center;
     const Feature ft = makeFeature(tracks[i].expected, anchor, config.feature_weights);
     for (std::size_t j = 0; j < detections.size(); ++j) {
-      const std::string& a = tracks[i].expected.cls;
-      const std::string& b = detections[j].cls;
-      if (!a.empty() && !b.empty() && a != b) continue;  // a person is no car
+      if (!compatibleClasses(tracks[i].expected.cls, detections[j].cls)) continue;
       if (!(detections[j].num_points > 0.0)) {
         cost(static_cast<Eigen::Index>(i), static_cast<Eigen::Index>(j)) =
             boxCost(config, tracks[i], detections[j]);

@@ -22,7 +22,10 @@ std::vector<Measurement> Tracker::suppressDuplicates(std::vector<Measurement> me
     bool duplicate = false;
     for (const std::size_t k : kept) {
       const double d = (meas[i].box.center - meas[k].box.center).head<2>().norm();
-      if (meas[i].cls == meas[k].cls && d < config_.nms_distance) duplicate = true;
+      if (meas[i].cls == meas[k].cls && d < config_.nms_distance) {
+        duplicate = true;
+        break;
+      }
     }
     if (duplicate) continue;
     keep[i] = 1;
@@ -64,14 +67,13 @@ void Tracker::handOver(std::vector<std::pair<int, int>>& pairs,
   std::vector<char> taken(tracks_.size(), 0);
   for (const auto& p : pairs) taken[static_cast<std::size_t>(p.first)] = 1;
   for (auto& [ti, dj] : pairs) {
-    const Eigen::Vector3d& c = meas[static_cast<std::size_t>(dj)].box.center;
+    const Measurement& m = meas[static_cast<std::size_t>(dj)];
+    const Eigen::Vector3d& c = m.box.center;
     int best = -1;
     double best_d = config_.merge_distance;
     for (std::size_t k = 0; k < tracks_.size(); ++k) {
-      if (taken[k] || tracks_[k].hits() <= tracks_[static_cast<std::size_t>(ti)].hits()) continue;
-      const std::string& cls = tracks_[k].expected().cls;
-      if (!cls.empty() && !meas[static_cast<std::size_t>(dj)].cls.empty() &&
-          cls != meas[static_cast<std::size_t>(dj)].cls)
+      if (taken[k] || tracks_[k].hits() <= tracks_[static_cast<std::size_t>(ti)].hits() ||
+          !compatibleClasses(tracks_[k].cls(), m.cls))
         continue;
       const double d = (tracks_[k].position() - c).head<2>().norm();
       if (d < best_d) best = static_cast<int>(k), best_d = d;

@@ -4,6 +4,7 @@
 // track; here the summed cost 1 - similarity is minimised by the Hungarian method.
 #include <Eigen/Core>
 #include <limits>
+#include <string>
 #include <utility>
 #include <vector>
 
@@ -53,6 +54,12 @@ struct TrackCandidate {
 };
 
 constexpr double kForbidden = 1e9;
+
+// Two class labels may name one object unless both are given and differ: a person is no
+// car, and a box without a class matches anything.
+inline bool compatibleClasses(const std::string& a, const std::string& b) {
+  return a.empty() || b.empty() || a == b;
+}
 
 // Centre gate of a track: grows with its speed·Δt and the seconds it went unseen before
 // this frame's step Δt, capped.

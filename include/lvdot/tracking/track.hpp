@@ -47,6 +47,7 @@ class Track {
   int missed() const { return missed_; }                   // consecutive frames without one
   double lastHit() const { return last_hit_; }             // stamp of the last detection
   double meanScore() const { return score_sum_ / hits_; }  // of its detections so far
+  const std::string& cls() const { return cls_; }
   Eigen::Vector3d position() const { return filter_.position(); }
   // The filter's position right after its last detection.
   Eigen::Vector3d lastSeen() const { return fixes_.empty() ? position() : fixes_.back().position; }
