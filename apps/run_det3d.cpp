@@ -3,6 +3,7 @@
 #include <cmath>
 #include <filesystem>
 #include <iostream>
+#include <limits>
 #include <map>
 #include <optional>
 
@@ -98,6 +99,10 @@ int runDet3d(const RunOptions& o) {
   for (const std::string& m : report.messages) std::cerr << "lvdot run: warning: " << m << "\n";
   std::optional<BagPoses> poses;
   if (!o.bag.empty()) poses.emplace(o.bag, config);
+  if (!poses &&
+      (config.tracker.coast_output_in_view_s > 0.0 || config.kalman.range_noise_per_m > 0.0))
+    std::cerr << "lvdot run: warning: no --bag, so the sensor's position is unknown: "
+                 "tracker.coast_output_in_view_s and kalman.range_noise_per_m are off\n";
   std::filesystem::create_directories(o.out);
   TracksWriter tracks(o.out + "/tracks.jsonl");
   Tracker tracker(config.tracker, config.association, config.kalman, config.dynamic);
@@ -125,7 +130,9 @@ int runDet3d(const RunOptions& o) {
       for (Detection& d : frame.detections) d.box = d.visible = transformBox(d.box, *body);
       ++moved;
     }
-    if (body) frame.origin = body->translation();
+    // The sensor's position: the body's; unknown (NaN) without poses.
+    frame.origin = body ? Eigen::Vector3d(body->translation())
+                        : Eigen::Vector3d::Constant(std::numeric_limits<double>::quiet_NaN());
     ObstacleFrame obstacles;
     {
       ScopedTimer t(timings, "tracking");

@@ -7,31 +7,10 @@
 #include "lvdot/tracking/association.hpp"
 #include "lvdot/tracking/baseline_tracker.hpp"
 #include "lvdot/tracking/tracker.hpp"
+#include "tracking_box_frames.hpp"
 
 namespace lvdot {
 namespace {
-
-Detection person(double x, double y, double score = 0.9, const std::string& cls = "person") {
-  Detection d;
-  d.box = d.visible = Box3{Eigen::Vector3d(x, y, 0.85), Eigen::Vector3d(0.5, 0.5, 1.7)};
-  d.score = score;
-  d.cls = cls;
-  d.person = cls == "person";
-  return d;
-}
-
-DetectionFrame frame(double stamp, std::vector<Detection> detections) {
-  DetectionFrame f;
-  f.stamp = stamp;
-  f.detections = std::move(detections);
-  return f;
-}
-
-std::vector<int> ids(const ObstacleFrame& out) {
-  std::vector<int> v;
-  for (const Obstacle& o : out.obstacles) v.push_back(o.id);
-  return v;
-}
 
 TEST(TrackingBoxes, BoxGateIsInMetresAndGrowsWhileUnseen) {
   const AssociationConfig config;  // 1 m, +1 m/s unseen, at most 2 m

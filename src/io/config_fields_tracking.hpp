@@ -17,6 +17,8 @@ void visitTracker(TrackerConfig& c, V& v) {
           Range{0, 1000});
   v.field("coast_output_s", c.coast_output_s,
           "s after its last match a coasting track is still reported", kNonNegative);
+  v.field("coast_output_in_view_s", c.coast_output_in_view_s,
+          "s, the same while no reported track hides it from the sensor (0: off)", kNonNegative);
   v.field("coast_constant_velocity", c.coast_constant_velocity,
           "drop the acceleration while coasting");
   v.field("max_tracks", c.max_tracks, "hard bound on live tracks", Range{1, 100000});
@@ -24,6 +26,8 @@ void visitTracker(TrackerConfig& c, V& v) {
   v.field("high_score", c.high_score,
           "boxes below this are matched second, to known tracks only, and start none", kUnit);
   v.field("confirm_hits", c.confirm_hits, "detections before a track is reported", Range{1, 1000});
+  v.field("confirm_score", c.confirm_score,
+          "a track whose mean score is at least this is reported at once (0: off)", kUnit);
   v.field("min_mean_score", c.min_mean_score,
           "a track is reported while its detections' mean score is at least this", kUnit);
   v.field("birth_clearance", c.birth_clearance,
@@ -75,6 +79,10 @@ void visitKalman(KalmanConfig& c, V& v) {
   v.field("r_pos", c.r_pos, "observation noise variance of P_t, m^2", kPositive);
   v.field("r_vel", c.r_vel, "observation noise variance of V_t, (m/s)^2", kPositive);
   v.field("r_acc", c.r_acc, "observation noise variance of A_t, (m/s^2)^2", kPositive);
+  v.field("range_noise_per_m", c.range_noise_per_m,
+          "observation sigma grows by this fraction per metre of range (0: off)", kNonNegative);
+  v.field("range_noise_ref_m", c.range_noise_ref_m,
+          "m, the range at which r_pos, r_vel and r_acc apply as given", kNonNegative);
   v.field("q_dt_ref", c.q_dt_ref, "s, step length Q is given for", kPositive);
   v.field("velocity_window_s", c.velocity_window_s, "s of detection history for V_t and A_t",
           kNonNegative);

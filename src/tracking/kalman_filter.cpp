@@ -38,9 +38,10 @@ void KalmanFilter::updateRow(int row, const Eigen::Vector3d& z, double r) {
 }
 
 void KalmanFilter::update(const KalmanObservation& z) {
-  updateRow(0, z.position, config_.r_pos);
-  if (z.has_velocity) updateRow(1, z.velocity, config_.r_vel);
-  if (z.has_acceleration) updateRow(2, z.acceleration, config_.r_acc);
+  const double k = std::isfinite(z.noise_scale) && z.noise_scale > 0.0 ? z.noise_scale : 1.0;
+  updateRow(0, z.position, k * config_.r_pos);
+  if (z.has_velocity) updateRow(1, z.velocity, k * config_.r_vel);
+  if (z.has_acceleration) updateRow(2, z.acceleration, k * config_.r_acc);
 }
 
 }  // namespace lvdot

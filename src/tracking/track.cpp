@@ -62,6 +62,11 @@ void Track::predict(double dt, bool constant_velocity) {
 KalmanObservation Track::observe(const Measurement& m, double stamp) const {
   KalmanObservation z;
   z.position = m.box.center;
+  if (kalman_.range_noise_per_m > 0.0 && std::isfinite(m.range)) {
+    const double k = kalman_.range_noise_per_m;
+    const double sigma_gain = (1.0 + k * m.range) / (1.0 + k * kalman_.range_noise_ref_m);
+    z.noise_scale = sigma_gain * sigma_gain;
+  }
   if (history_.empty()) return z;
   std::size_t first = history_.size() - 1;
   for (std::size_t i = 0; i < history_.size(); ++i)

@@ -1,5 +1,7 @@
 #include "lvdot/tracking/tracker.hpp"
 
+#include "lvdot/tracking/line_of_sight.hpp"
+
 #include <algorithm>
 #include <cmath>
 
@@ -126,6 +128,7 @@ ObstacleFrame Tracker::update(const DetectionFrame& frame, const Cloud* scene_cl
   std::vector<const Detection*> source;
   for (const Detection& d : frame.detections) {
     Measurement m = measure(d);
+    m.range = (d.box.center - frame.origin).head<2>().norm();
     if (!trackable(m) || m.score < config_.low_score) continue;
     meas.push_back(m);
     source.push_back(&d);
@@ -194,23 +197,45 @@ ObstacleFrame Tracker::update(const DetectionFrame& frame, const Cloud* scene_cl
   }
 
   if (have_scene) scenes_.push(stamp, period_.seconds(), *scene_cloud, frame.origin);
-  return output(frame.stamp, stamp, matched);
+  return output(frame, stamp, matched);
 }
 
-// `stamp`: the monotonic clock. stampSlack keeps a track unseen for exactly coast_output_s
-// shown at every rate (2 frames at 10 Hz, 4 at 20 Hz).
-ObstacleFrame Tracker::output(double frame_stamp, double stamp,
+// Whether coasting track `t` is still reported `seconds` after its last match. stampSlack
+// keeps a track unseen for exactly that long shown at every rate (2 frames at 10 Hz for
+// 0.2 s, 4 at 20 Hz).
+bool Tracker::shownCoasting(const Track& t, double stamp, double seconds) const {
+  return config_.output_coasting && t.hits() >= config_.coast_min_hits &&
+         stamp - t.lastHit() < seconds + stampSlack(period_.seconds());
+}
+
+// Reported at all: detected confirm_hits times, with a high enough mean score.
+bool Tracker::confirmed(const Track& t) const {
+  const bool sure = config_.confirm_score > 0.0 && t.meanScore() >= config_.confirm_score;
+  return (t.hits() >= config_.confirm_hits || sure) && t.meanScore() >= config_.min_mean_score;
+}
+
+// `stamp`: the monotonic clock. A track coasting longer than coast_output_s is reported
+// while no track reported by the short rule hides it from the frame's origin (0.2 m: a
+// neighbour at the person's own range, or just off the line of sight, does not).
+ObstacleFrame Tracker::output(const DetectionFrame& frame, double stamp,
                               const std::vector<char>& matched) const {
   ObstacleFrame out;
-  out.stamp = frame_stamp;
-  const double slack = stampSlack(period_.seconds());
+  out.stamp = frame.stamp;
+  const bool in_view_rule =
+      frame.origin.allFinite() && config_.coast_output_in_view_s > config_.coast_output_s;
+  std::vector<char> shown(tracks_.size(), 0);
+  std::vector<Box3> occluders;
   for (std::size_t i = 0; i < tracks_.size(); ++i) {
     const Track& t = tracks_[i];
-    const bool coasting_shown = config_.output_coasting && t.hits() >= config_.coast_min_hits &&
-                                stamp - t.lastHit() < config_.coast_output_s + slack;
-    if ((!matched[i] && !coasting_shown) || t.hits() < config_.confirm_hits ||
-        t.meanScore() < config_.min_mean_score)
-      continue;
+    shown[i] = (matched[i] || shownCoasting(t, stamp, config_.coast_output_s)) && confirmed(t);
+    if (shown[i] && in_view_rule) occluders.push_back(t.box());
+  }
+  for (std::size_t i = 0; i < tracks_.size(); ++i) {
+    const Track& t = tracks_[i];
+    if (!shown[i] && in_view_rule && confirmed(t) &&
+        shownCoasting(t, stamp, config_.coast_output_in_view_s))
+      shown[i] = !hiddenBehind(frame.origin, t.box(), occluders, 0.2);
+    if (!shown[i]) continue;
     Obstacle o;
     o.id = t.id();
     o.box = t.box();

@@ -17,9 +17,18 @@ struct KalmanConfig {
   // Whole-box centres of matched detections are off by ~0.04 m RMS per axis (simulated
   // presets); 0.01 (σ 0.1 m) leaves room for occlusion outliers. The reference's 0.04
   // (σ 0.2 m) made the track lag a walking person by about a decimetre.
-  double r_pos = 0.01;    // observation noise variance of P_t, m²
-  double r_vel = 0.3;     // observation noise variance of V_t, (m/s)²
-  double r_acc = 0.6;     // observation noise variance of A_t, (m/s²)²
+  double r_pos = 0.01;  // observation noise variance of P_t, m²
+  double r_vel = 0.3;   // observation noise variance of V_t, (m/s)²
+  double r_acc = 0.6;   // observation noise variance of A_t, (m/s²)²
+  // Observations scatter more with range (fewer points, coarser pixels): their σ grows by
+  // this fraction per metre of planar range r from the sensor, σ(r) = σ · (1 + k · r) /
+  // (1 + k · range_noise_ref_m), σ the one of r_pos (r_vel, r_acc), so the filter leans on
+  // its motion model far out and on the detection near by. r_pos etc. are then the noise
+  // at range_noise_ref_m, and apply as given when the range is unknown (det3d boxes
+  // without the sensor's pose). A learned detector's centres scatter 0.04 m + 0.01 m per
+  // metre (k = 0.25; lvdot sim's det3d). 0: the same σ at every range.
+  double range_noise_per_m = 0.0;
+  double range_noise_ref_m = 0.0;  // m
   double q_dt_ref = 0.1;  // s; Q is given per step of this length and scaled by Δt / q_dt_ref,
                           // so that the filter behaves the same at any frame rate
   // V_t and A_t from the detections of up to this long before (10 frames at 10 Hz): the
@@ -36,6 +45,7 @@ struct KalmanObservation {
   Eigen::Vector3d acceleration = Eigen::Vector3d::Zero();
   bool has_velocity = false;
   bool has_acceleration = false;
+  double noise_scale = 1.0;  // multiplies every observation variance (range_noise_per_m)
 };
 
 class KalmanFilter {

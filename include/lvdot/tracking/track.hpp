@@ -20,6 +20,7 @@ struct Measurement {
   bool person = false;
   double score = 1.0;
   std::string cls;
+  double range = 0.0;  // m, planar, from the frame's origin; NaN when the origin is unknown
 };
 Measurement measure(const Detection& detection);
 // What the association compares of a measurement.

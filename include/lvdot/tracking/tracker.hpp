@@ -36,6 +36,13 @@ struct TrackerConfig {
   // often than not); the track itself lives on for max_coast_seconds, so a person seen
   // again keeps their identity.
   double coast_output_s = 0.2;
+  // ... or this long (when longer) while no other reported track stands between the sensor
+  // (the frame's origin) and the track: in plain view an unseen person is most likely one
+  // the detector missed, behind another obstacle one who is hidden (measured on det3d
+  // seeds 1, 2: of the boxes coasting 0.3-1 s, 57 % of those in plain view lay on their
+  // person, 9 % of those behind another track). Frames whose origin is unknown (NaN: det3d boxes
+  // without --bag) keep coast_output_s. 0: off.
+  double coast_output_in_view_s = 0.0;
   // Drop the acceleration while coasting: a noisy acceleration extrapolated for 0.8 s
   // drifts far (1 m/s² gives 0.32 m).
   bool coast_constant_velocity = true;
@@ -47,6 +54,9 @@ struct TrackerConfig {
   double low_score = 0.1;
   double high_score = 0.5;
   int confirm_hits = 1;  // detections before a track is reported at all
+  // ... unless the mean score of its detections is at least this: a person the detector is
+  // sure of is reported from the first box (clutter scores low). 0: off.
+  double confirm_score = 0.0;
   // A track is reported only while the mean score of its detections so far is at least
   // this: the online form of keeping the tracks whose mean score is high (it looks at no
   // future detection). 0: off.
@@ -116,7 +126,10 @@ class Tracker {
                                               double stamp) const;
   void classify(Track& track, const Detection& detection, const Measurement& m,
                 const PastScene& past, bool have_scene, double stamp);
-  ObstacleFrame output(double frame_stamp, double stamp, const std::vector<char>& matched) const;
+  ObstacleFrame output(const DetectionFrame& frame, double stamp,
+                       const std::vector<char>& matched) const;
+  bool shownCoasting(const Track& t, double stamp, double seconds) const;
+  bool confirmed(const Track& t) const;
 
   TrackerConfig config_;
   AssociationConfig association_;
