@@ -56,25 +56,6 @@ std::unique_ptr<Detector2D> colorDetector(const Config& config, const ros1::BagR
   return detector;
 }
 
-// The configured topic a message came from, for error messages.
-std::string topicOf(const SensorMessage& msg, const Config& config) {
-  const auto camera = [&](int i) -> const CameraTopics* {
-    const auto& cams = config.rig.cameras;
-    return i >= 0 && static_cast<std::size_t>(i) < cams.size()
-               ? &cams[static_cast<std::size_t>(i)].topics
-               : nullptr;
-  };
-  if (std::holds_alternative<LidarScan>(msg)) return config.topics.lidar;
-  if (const auto* d = std::get_if<DepthFrame>(&msg))
-    return camera(d->camera) ? camera(d->camera)->depth
-                             : "depth of camera " + std::to_string(d->camera);
-  if (const auto* c = std::get_if<ColorImage>(&msg))
-    return camera(c->camera) ? camera(c->camera)->color
-                             : "color of camera " + std::to_string(c->camera);
-  if (std::holds_alternative<Detections2D>(msg)) return "det2d";
-  return config.topics.odom;
-}
-
 // Each camera's color image size, for checking replayed 2D boxes.
 std::vector<std::array<int, 2>> colorSizes(const SensorRig& rig) {
   std::vector<std::array<int, 2>> sizes;
@@ -133,13 +114,14 @@ BagRunResult runBagFile(const BagRunOptions& o, const FramesCallback& on_frames,
   Det2dReplay replay(std::move(det2d.frames));
   bool first = true;
   try {
-    // The bag is read and decoded on a second thread; progress travels with each message.
-    using Item = std::pair<SensorMessage, double>;
+    // The bag is read and decoded on a second thread; the topic (for error messages) and
+    // progress travel with each message.
+    using Item = std::pair<ros1::BagMessage, double>;
     // Its times are taken on that thread and read once the thread has ended.
     Prefetch<Item> messages(
         [&reader, &run]() -> std::optional<Item> {
           const auto start = std::chrono::steady_clock::now();
-          auto m = reader.next();
+          auto m = reader.nextMessage();
           run.read_seconds +=
               std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
           if (!m) return std::nullopt;
@@ -147,7 +129,8 @@ BagRunResult runBagFile(const BagRunOptions& o, const FramesCallback& on_frames,
         },
         32, &run.read_cpu_seconds);
     while (auto item = messages.next()) {
-      const SensorMessage* msg = &item->first;
+      const SensorMessage* msg = &item->first.message;
+      const std::string& topic = item->first.topic;
       const double stamp = stampOf(*msg);
       // Replayed 2D boxes join the bag's stream in stamp order.
       replay.until(stamp, [&](const Detections2D& f) { take(pipeline.process(f)); });
@@ -158,9 +141,9 @@ BagRunResult runBagFile(const BagRunOptions& o, const FramesCallback& on_frames,
         for (const std::string& note : pipeline.takeNotes())
           std::cerr << "lvdot run: note: " << note << "\n";
       } catch (const std::invalid_argument& e) {  // e.g. an image that does not fit its camera
-        throw ros1::BagError(o.bag + ": " + topicOf(*msg, config) + ": " + e.what());
+        throw ros1::BagError(o.bag + ": " + topic + ": " + e.what());
       } catch (const DepthFormatError& e) {
-        throw ros1::BagError(o.bag + ": " + topicOf(*msg, config) + ": " + e.what());
+        throw ros1::BagError(o.bag + ": " + topic + ": " + e.what());
       }
       if (!std::holds_alternative<OdometryMsg>(*msg)) {  // odometry may be on another clock
         if (first) run.first_stamp = stamp;

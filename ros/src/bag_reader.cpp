@@ -180,14 +180,14 @@ void BagReader::Impl::accept(const detail::RawMessage& raw) {
       const long gaps = tf->gaps();
       bool late = false;
       for (SensorMessage& pose : convertTf(raw))
-        late = !buffer.push(std::move(pose), raw.bag_time) || late;
+        late = !buffer.push(std::move(pose), raw.bag_time, role->first) || late;
       if (tf->gaps() > gaps) return invalid(raw.connection->topic + ": " + tf->firstGap());
       ++(late ? c.late : c.read);
       return;
     }
     SensorMessage message = convert(role->second, raw);
     if (stampOf(message) <= 0.0) return invalid("message on " + role->first + " has no stamp");
-    if (buffer.push(std::move(message), raw.bag_time))
+    if (buffer.push(std::move(message), raw.bag_time, role->first))
       ++c.read;
     else
       ++c.late;
@@ -276,6 +276,12 @@ BagReader::BagReader(BagReader&&) noexcept = default;
 BagReader& BagReader::operator=(BagReader&&) noexcept = default;
 
 std::optional<SensorMessage> BagReader::next() {
+  std::optional<BagMessage> m = nextMessage();
+  if (!m) return std::nullopt;
+  return std::move(m->message);
+}
+
+std::optional<BagMessage> BagReader::nextMessage() {
   Impl& s = *impl_;
   // Release whatever has waited out the window before reading on: the buffer then holds
   // only the last window of bag time.

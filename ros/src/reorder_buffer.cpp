@@ -5,15 +5,15 @@
 
 namespace lvdot::ros1 {
 
-bool ReorderBuffer::push(SensorMessage message, double bag_time) {
+bool ReorderBuffer::push(SensorMessage message, double bag_time, std::string topic) {
   const double stamp = stampOf(message);
   if (released_ && stamp < *released_) return false;
-  heap_.push_back(Entry{stamp, bag_time, seq_++, std::move(message)});
+  heap_.push_back(Entry{stamp, bag_time, seq_++, {std::move(message), std::move(topic)}});
   std::push_heap(heap_.begin(), heap_.end(), Later{});
   return true;
 }
 
-std::optional<SensorMessage> ReorderBuffer::pop(double now, bool all) {
+std::optional<BagMessage> ReorderBuffer::pop(double now, bool all) {
   if (heap_.empty()) return std::nullopt;
   if (!all && now - heap_.front().bag_time < window_) return std::nullopt;
   std::pop_heap(heap_.begin(), heap_.end(), Later{});

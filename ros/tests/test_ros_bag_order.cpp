@@ -4,6 +4,7 @@
 #include <gtest/gtest.h>
 
 #include <iostream>
+#include <map>
 
 #include "bag_source.hpp"
 #include "bag_variants.hpp"
@@ -97,6 +98,23 @@ TEST(RosBagOrder, PosesFromTfGiveTheTracksOfOdometry) {
     std::cout << "F1 at " << iou << ": /odom " << f1At(odom, iou) << ", /tf " << f1At(tf, iou)
               << "\n";
   }
+}
+
+TEST(RosBagOrder, EachMessageComesWithTheTopicItWasReadFrom) {
+  TempDir dir;
+  writeTfBag(dir.file("tf.bag"), officeMessages());
+  BagReader reader(dir.file("tf.bag"));
+  std::map<std::string, long> per_topic;
+  while (auto m = reader.nextMessage()) {
+    if (std::holds_alternative<OdometryMsg>(m->message)) {
+      EXPECT_EQ(m->topic, "/tf");  // the poses are made from /tf
+    } else if (std::holds_alternative<LidarScan>(m->message)) {
+      EXPECT_EQ(m->topic, "/livox/lidar");
+    }
+    ++per_topic[m->topic];
+  }
+  for (const auto& [topic, n] : per_topic) EXPECT_EQ(n, reader.counts().at(topic).read) << topic;
+  EXPECT_EQ(per_topic.at("/livox/lidar"), 20);
 }
 
 TEST(RosBagOrder, LivoxCustomMsgScansGiveTheTracksOfPointCloud2) {

@@ -22,14 +22,15 @@ TEST(RosReorder, SortsWithinTheWindowAndHoldsForIt) {
   // A scan stamped 10.0 arrives 0.1 s late, after odometry of 10.05 and 10.1.
   EXPECT_TRUE(buffer.push(odom(10.05), 10.05));
   EXPECT_TRUE(buffer.push(odom(10.1), 10.1));
-  EXPECT_TRUE(buffer.push(scan(10.0), 10.1));
+  EXPECT_TRUE(buffer.push(scan(10.0), 10.1, "/livox/lidar"));
   EXPECT_FALSE(buffer.pop(10.55));  // the scan, first out, was received 0.45 s ago: held
   auto m = buffer.pop(10.6);
   ASSERT_TRUE(m);
-  EXPECT_TRUE(std::holds_alternative<LidarScan>(*m));  // smallest stamp first
-  EXPECT_EQ(stampOf(*m), 10.0);
-  EXPECT_EQ(stampOf(*buffer.pop(10.6)), 10.05);
-  EXPECT_EQ(stampOf(*buffer.pop(0.0, true)), 10.1);
+  EXPECT_TRUE(std::holds_alternative<LidarScan>(m->message));  // smallest stamp first
+  EXPECT_EQ(stampOf(m->message), 10.0);
+  EXPECT_EQ(m->topic, "/livox/lidar");  // the topic travels with its message
+  EXPECT_EQ(stampOf(buffer.pop(10.6)->message), 10.05);
+  EXPECT_EQ(stampOf(buffer.pop(0.0, true)->message), 10.1);
   EXPECT_TRUE(buffer.empty());
 }
 
@@ -47,8 +48,8 @@ TEST(RosReorder, EqualStampsKeepArrivalOrder) {
   buffer.push(odom(5.0), 5.0);
   buffer.push(scan(5.0), 5.0);
   buffer.push(odom(4.0), 5.0);
-  EXPECT_EQ(stampOf(*buffer.pop(5.0)), 4.0);
-  EXPECT_TRUE(std::holds_alternative<OdometryMsg>(*buffer.pop(5.0)));
-  EXPECT_TRUE(std::holds_alternative<LidarScan>(*buffer.pop(5.0)));
+  EXPECT_EQ(stampOf(buffer.pop(5.0)->message), 4.0);
+  EXPECT_TRUE(std::holds_alternative<OdometryMsg>(buffer.pop(5.0)->message));
+  EXPECT_TRUE(std::holds_alternative<LidarScan>(buffer.pop(5.0)->message));
   EXPECT_FALSE(buffer.pop(5.0, true));
 }

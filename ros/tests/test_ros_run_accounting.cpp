@@ -5,8 +5,11 @@
 
 #include <nlohmann/json.hpp>
 
+#include <opencv2/imgproc.hpp>
 #include "../../tests/cli_fixtures.hpp"
+
 #include "bag_variants.hpp"
+#include "lvdot_ros/compressed_image.hpp"
 #include "lvdot_ros/odometry.hpp"
 
 namespace lvdot::ros1::testing {
@@ -101,6 +104,33 @@ TEST(RunAccounting, AllDepthFramesUndecodableIsAnErrorNamingTheTopic) {
     EXPECT_TRUE(std::filesystem::exists(out + "/tracks.jsonl"));  // what was computed stays
     expectAccounted(readJson(out + "/summary.json"));
   }
+}
+
+TEST(RunAccounting, DepthFrameThatDoesNotFitItsCameraIsAnErrorNamingTheBagTopic) {
+  // compressedDepth frames of half the configured size (the bag has no camera_info): the
+  // pipeline rejects the first one, and the error names the topic it was read from.
+  TempDir dir;
+  const SimulatedRun run = simulate(officeRun());
+  {
+    rosbag::Bag bag(dir.file("half.bag"), rosbag::bagmode::Write);
+    for (const SensorMessage& m : run.messages) {
+      const double t = stampOf(m);
+      if (const auto* odom = std::get_if<OdometryMsg>(&m)) {
+        put(bag, "/odom", t, toOdometryMessage(*odom, "map", "base_link"));
+      } else if (const auto* depth = std::get_if<DepthFrame>(&m)) {
+        DepthFrame half = *depth;
+        cv::resize(depth->depth, half.depth, {}, 0.5, 0.5, cv::INTER_NEAREST);
+        put(bag, "/camera/depth/image_rect_raw/compressedDepth", t,
+            toCompressedDepth(half, "camera_depth_optical_frame"));
+      }
+    }
+  }
+  const Result r = lvdot::test::run("run --mode camera --bag " + dir.file("half.bag") + " --out " +
+                                    dir.file("o"));
+  EXPECT_EQ(r.code, 1) << r.output;
+  EXPECT_NE(r.output.find("/camera/depth/image_rect_raw/compressedDepth: depth image is 320x240"),
+            std::string::npos)
+      << r.output;
 }
 
 TEST(RunAccounting, RealLuminarBagWithOdometryOnAnotherClockSaysSoAndRunsStatic) {

@@ -13,6 +13,7 @@
 #include "lvdot/core/messages.hpp"
 #include "lvdot/core/rig.hpp"
 #include "lvdot/depth/depth_image.hpp"
+#include "lvdot_ros/bag_message.hpp"
 #include "lvdot_ros/frames.hpp"
 #include "lvdot_ros/msgs.hpp"
 #include "lvdot_ros/point_times.hpp"
@@ -94,6 +95,9 @@ class BagReader {
   // end. At damage (a truncated or corrupt bag), the messages before it come out first,
   // then one BagError naming the file; later calls give none.
   std::optional<SensorMessage> next();
+  // As next(), with the bag topic the message came from (a pose made from /tf: the tf
+  // topic; a compressed image: its /compressed or /compressedDepth topic).
+  std::optional<BagMessage> nextMessage();
 
   const std::string& path() const;
   const std::vector<TopicInfo>& topics() const;

@@ -5,7 +5,7 @@
 #include <deque>
 #include <optional>
 
-#include "lvdot/core/messages.hpp"
+#include "lvdot_ros/bag_message.hpp"
 
 namespace lvdot::ros1 {
 
@@ -14,12 +14,12 @@ class ReorderBuffer {
   // `window`: seconds of bag (receive) time a message is held before it is released.
   explicit ReorderBuffer(double window = 0.5) : window_(window) {}
 
-  // Adds a message received at `bag_time`. Returns false, and drops it, when its stamp is
-  // older than one already released: it came later than the window allows.
-  bool push(SensorMessage message, double bag_time);
-  // The message with the smallest stamp (ties: first pushed) once it has been held for
-  // the window at bag time `now`; with `all`, whatever is left, in stamp order.
-  std::optional<SensorMessage> pop(double now, bool all = false);
+  // Adds a message received at `bag_time` on `topic`. Returns false, and drops it, when its
+  // stamp is older than one already released: it came later than the window allows.
+  bool push(SensorMessage message, double bag_time, std::string topic = {});
+  // The message with the smallest stamp (ties: first pushed), with its topic, once it has
+  // been held for the window at bag time `now`; with `all`, whatever is left, in stamp order.
+  std::optional<BagMessage> pop(double now, bool all = false);
 
   std::size_t size() const { return heap_.size(); }
   bool empty() const { return heap_.empty(); }
@@ -28,7 +28,7 @@ class ReorderBuffer {
   struct Entry {
     double stamp, bag_time;
     std::uint64_t seq;
-    SensorMessage message;
+    BagMessage message;
   };
   struct Later {
     bool operator()(const Entry& a, const Entry& b) const {
