@@ -119,37 +119,28 @@ void NodeCore::process(const SensorMessage& message, std::vector<ObstacleFrame>&
       std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - t0).count();
 }
 
-void NodeCore::resolveExtrinsics(const std::string& frame, Pose& pose, const std::string& what) {
-  if (frame.empty() || tf_.empty()) {
-    notes_.push_back(what + " extrinsics from the configuration (no " +
-                     (frame.empty() ? "frame name" : "/tf_static") + " yet)");
-    return;
-  }
-  if (const auto found = tf_.lookup(body_frame_, frame)) {
-    pose = *found;
-    return;
-  }
-  notes_.push_back(what + ": no static transform chain from '" + body_frame_ + "' to '" + frame +
-                   "'; using the configured extrinsics");
-}
-
-// The rig as the bag reader builds it: topics first, the configuration for the rest.
+// The rig by the bag reader's rules (resolveRig) from what the topics told so far.
 void NodeCore::start() {
-  if (body_frame_.empty()) body_frame_ = "base_link";
-  rig_ = options_.config.rig.toRig();
-  resolveExtrinsics(lidar_frame_, rig_.body_from_lidar, "LiDAR");
-  std::vector<std::array<int, 2>> color_sizes;
-  for (std::size_t i = 0; i < rig_.cameras.size(); ++i) {
-    CameraRig& rig = rig_.cameras[i];
-    const CameraFacts& seen = cameras_[i];
-    if (seen.depth) rig.depth = *seen.depth;
-    if (seen.color) rig.color = *seen.color;
-    color_sizes.push_back({rig.color.width, rig.color.height});
-    if (options_.mode == Mode::kLidar) continue;
-    resolveExtrinsics(seen.depth_frame, rig.body_from_depth, rig.name + " depth camera");
-    if (color_seen_ || !options_.det2d.empty())
-      resolveExtrinsics(seen.color_frame, rig.body_from_color, rig.name + " color camera");
+  SeenRig seen;
+  if (!body_frame_.empty()) seen.body_frame = body_frame_;
+  seen.lidar_frame = lidar_frame_;
+  const bool color_used = color_seen_ || !options_.det2d.empty();
+  for (const CameraFacts& facts : cameras_) {
+    SeenCamera& camera = seen.cameras.emplace_back();
+    camera.depth_frame = facts.depth_frame;
+    camera.color_frame = facts.color_frame;
+    camera.depth = facts.depth;
+    camera.color = facts.color;
+    camera.depth_used = options_.mode != Mode::kLidar;
+    camera.color_used = camera.depth_used && color_used;
   }
+  ResolvedRig resolved = resolveRig(options_.config.rig, seen, tf_);
+  rig_ = std::move(resolved.rig);
+  for (std::vector<std::string>* lines : {&resolved.notes, &resolved.warnings})
+    for (std::string& line : *lines) notes_.push_back(std::move(line));
+  std::vector<std::array<int, 2>> color_sizes;
+  for (const CameraRig& camera : rig_.cameras)
+    color_sizes.push_back({camera.color.width, camera.color.height});
   Config config = options_.config;
   config.rig.update(rig_);
 

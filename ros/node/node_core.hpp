@@ -16,6 +16,7 @@
 #include "lvdot/io/det2d_jsonl.hpp"
 #include "lvdot/pipeline/pipeline.hpp"
 #include "lvdot_ros/msgs.hpp"
+#include "lvdot_ros/rig_resolve.hpp"
 #include "lvdot_ros/tf_static.hpp"
 
 namespace lvdot::ros1 {
@@ -70,7 +71,6 @@ class NodeCore {
   void start();
   void feed(const SensorMessage& message, std::vector<ObstacleFrame>& out);
   void process(const SensorMessage& message, std::vector<ObstacleFrame>& out);
-  void resolveExtrinsics(const std::string& frame, Pose& pose, const std::string& what);
 
   struct CameraFacts {  // what the topics told of one camera
     std::string depth_frame, color_frame;

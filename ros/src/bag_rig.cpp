@@ -6,6 +6,7 @@
 
 #include "bag_setup.hpp"
 #include "lvdot_ros/camera_info.hpp"
+#include "lvdot_ros/rig_resolve.hpp"
 #include "lvdot_ros/tf_static.hpp"
 
 namespace lvdot::ros1::detail {
@@ -133,56 +134,41 @@ void addFixedLinks(StaticTransforms& tf, const std::vector<FrameTransform>& seen
     if (!moving.count(child) && !tf.edge(child)) tf.add(t->parent, child, t->pose);
 }
 
-void extrinsics(const StaticTransforms& tf, const std::string& body, const std::string& frame,
-                const std::string& topic, Pose& pose, bool& from_bag, BagRig& out) {
-  if (frame.empty() || tf.empty()) return;
-  if (const auto found = tf.lookup(body, frame)) {
-    pose = *found;
-    from_bag = true;
-    return;
-  }
-  out.warnings.push_back(topic + " has no chain of static transforms from '" + body + "' to '" +
-                         frame + "'; using the configured extrinsics");
-}
-
-// Intrinsics and frames of camera `i`; its extrinsics come once /tf_static is read.
+// Intrinsics and frame names of camera `i`.
 void readCameraStreams(MessageSource& source, const TopicPlan& plan, const BagReaderOptions& o,
-                       std::size_t i, BagRig& out) {
+                       std::size_t i, SeenCamera& seen, BagRig& out) {
   const CameraTopics& t = o.rig.cameras[i].topics;
   const CameraPlan& p = plan.cameras[i];
-  CameraRig& rig = out.rig.cameras[i];
-  CameraSources& from = out.sources.cameras[i];
   const CameraFrames given = i < o.frames.cameras.size() ? o.frames.cameras[i] : CameraFrames{};
   CameraFrames& frames = out.frames.cameras[i];
   const CameraRead depth =
       readCamera(source, p.depth_info, t.depth_info, bool(p.depth), p.depth.topic, out);
-  if (depth.camera) rig.depth = *depth.camera;
-  from.depth_intrinsics = depth.camera.has_value();
+  seen.depth = depth.camera;
   frames.depth = pick(given.depth, depth.frame);
   const CameraRead color =
       readCamera(source, p.color_info, t.color_info, bool(p.color), p.color.topic, out);
-  if (color.camera) rig.color = *color.camera;
-  from.color_intrinsics = color.camera.has_value();
+  seen.color = color.camera;
   frames.color = pick(given.color, color.frame);
+  seen.depth_frame = frames.depth;
+  seen.color_frame = frames.color;
 }
 
 // Two cameras in one frame would get one mount: most likely a misconfigured driver.
-void warnSharedFrames(BagRig& out) {
+void warnSharedFrames(const RigConfig& rig, BagRig& out) {
   const auto& f = out.frames.cameras;
-  const auto& rig = out.rig.cameras;
   for (std::size_t i = 0; i < f.size(); ++i)
     for (std::size_t j = 0; j < i; ++j)
       for (const std::string& frame : {f[i].depth, f[i].color})
         if (!frame.empty() && (frame == f[j].depth || frame == f[j].color))
-          out.warnings.push_back("cameras '" + rig[j].name + "' and '" + rig[i].name +
-                                 "' are both in frame '" + frame + "': they get one mount");
+          out.warnings.push_back("cameras '" + rig.cameras[j].name + "' and '" +
+                                 rig.cameras[i].name + "' are both in frame '" + frame +
+                                 "': they get one mount");
 }
 
 }  // namespace
 
 BagRig readRig(MessageSource& source, const TopicPlan& plan, const BagReaderOptions& o) {
   BagRig out;
-  out.rig = o.rig.toRig();
   StaticTransforms tf = readStatic(source, plan, o.tf_static, out);
   const std::vector<FrameTransform> tf_shape = readTfShape(source, plan, o.topics.tf, out);
   readBodyFrames(source, plan, o, tf, tf_shape, out);
@@ -192,22 +178,18 @@ BagRig readRig(MessageSource& source, const TopicPlan& plan, const BagReaderOpti
   std::string lidar_frame;
   if (plan.lidar && o.frames.lidar.empty()) lidar_frame = firstFrame(source, o.topics.lidar, out);
   out.frames.lidar = pick(o.frames.lidar, lidar_frame);
-  const std::size_t cameras = out.rig.cameras.size();
-  out.sources.cameras.resize(cameras);
-  out.frames.cameras.resize(cameras);
-  for (std::size_t i = 0; i < cameras; ++i) readCameraStreams(source, plan, o, i, out);
-  warnSharedFrames(out);
-  const std::string& body = out.frames.body;
-  extrinsics(tf, body, out.frames.lidar, o.tf_static, out.rig.body_from_lidar,
-             out.sources.lidar_extrinsics, out);
-  for (std::size_t i = 0; i < cameras; ++i) {
-    CameraRig& rig = out.rig.cameras[i];
-    CameraSources& from = out.sources.cameras[i];
-    extrinsics(tf, body, out.frames.cameras[i].depth, o.tf_static, rig.body_from_depth,
-               from.depth_extrinsics, out);
-    extrinsics(tf, body, out.frames.cameras[i].color, o.tf_static, rig.body_from_color,
-               from.color_extrinsics, out);
-  }
+  SeenRig seen;
+  seen.body_frame = out.frames.body;
+  seen.lidar_frame = out.frames.lidar;
+  seen.cameras.resize(o.rig.cameras.size());
+  out.frames.cameras.resize(o.rig.cameras.size());
+  for (std::size_t i = 0; i < seen.cameras.size(); ++i)
+    readCameraStreams(source, plan, o, i, seen.cameras[i], out);
+  warnSharedFrames(o.rig, out);
+  ResolvedRig resolved = resolveRig(o.rig, seen, tf);
+  out.rig = std::move(resolved.rig);
+  out.sources = std::move(resolved.sources);
+  for (std::string& w : resolved.warnings) out.warnings.push_back(std::move(w));
   return out;
 }
 

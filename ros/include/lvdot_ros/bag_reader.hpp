@@ -17,6 +17,7 @@
 #include "lvdot_ros/frames.hpp"
 #include "lvdot_ros/msgs.hpp"
 #include "lvdot_ros/point_times.hpp"
+#include "lvdot_ros/rig_resolve.hpp"
 
 namespace lvdot::ros1 {
 
@@ -65,16 +66,6 @@ struct TopicCounts {
   std::string first_error, unused_reason;
 };
 
-// Which parts of rig() the bag provided (the others come from BagReaderOptions::rig).
-struct CameraSources {
-  bool depth_extrinsics = false, color_extrinsics = false;
-  bool depth_intrinsics = false, color_intrinsics = false;
-};
-struct RigSources {
-  bool lidar_extrinsics = false;
-  std::vector<CameraSources> cameras;  // per camera of BagReaderOptions::rig
-};
-
 class BagReader {
  public:
   // Opens the bag and reads its camera_info and /tf_static up front. Throws BagError,
@@ -102,10 +93,10 @@ class BagReader {
   const std::string& path() const;
   const std::vector<TopicInfo>& topics() const;
   const SensorRig& rig() const;
-  const RigSources& rigSources() const;
-  const FrameIds& frames() const;  // as resolved: option, else from the bag's messages
-  bool hasLidar() const;           // streamed (present and not ignored)
-  bool hasDepth() const;           // of any camera
+  const RigSources& rigSources() const;  // which parts of rig() the bag provided
+  const FrameIds& frames() const;        // as resolved: option, else from the bag's messages
+  bool hasLidar() const;                 // streamed (present and not ignored)
+  bool hasDepth() const;                 // of any camera
   bool hasColor() const;
   bool hasDepth(std::size_t camera) const;
   bool hasColor(std::size_t camera) const;
