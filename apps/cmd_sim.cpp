@@ -74,6 +74,7 @@ int runSim(const SimCommandOptions& o) {
   sim::SimOptions options;  // as `lvdot demo` in the camera and fused modes
   options.duration = o.duration;
   applyRates(o.rates, options);
+  options.lidar.fov = config.rig.lidar_fov;  // the simulated LiDAR is the configured one
   options.odometry.world_z_offset = o.world_z_offset;
   SensorRig rig = config.rig.toRig();
   // About the LiDAR's own y axis: the bag's tf_static reports the pitched mount.

@@ -11,6 +11,7 @@ ScenarioRun runScenario(const Config& config, const std::string& scenario, std::
   sim::SimOptions options;
   options.duration = duration;
   applyRates(rates, options);
+  options.lidar.fov = config.rig.lidar_fov;  // the simulated LiDAR is the configured one
   options.depth.enabled = mode != Mode::kLidar;
   options.color.enabled = mode != Mode::kLidar;  // the camera modes use the 2D boxes
   sim::Simulator simulator(scenario, seed, config.rig.toRig(), options);

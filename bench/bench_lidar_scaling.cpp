@@ -133,7 +133,7 @@ void BM_LidarStageBoxes(benchmark::State& state) {
   lvdot::ClusterLimits limits =
       lvdot::clusterLimits(lidar.max_object_size, lidar.min_object_height, lidar.roof_height,
                            lidar.structure_top_margin, lidar.split);
-  limits.cut_elevation_deg = lidar.min_elevation_deg;
+  limits.cut_elevation_deg = config().rig.lidar_fov.min_elevation_deg;
   limits.ground_height = lidar.ground_height;
   limits.groups = lidar.group_split;
   limits.world_from_sensor = s.world_from_lidar.linear();

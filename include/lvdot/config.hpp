@@ -8,6 +8,7 @@
 
 #include "lvdot/color/yolo_config.hpp"
 #include "lvdot/core/floor.hpp"
+#include "lvdot/core/lidar_fov.hpp"
 #include "lvdot/core/rig.hpp"
 #include "lvdot/depth/depth_dbscan_detector.hpp"
 #include "lvdot/depth/ensemble.hpp"
@@ -56,6 +57,9 @@ struct CameraConfig {
 // Where the sensors sit. Matrices as in CameraConfig.
 struct RigConfig {
   Eigen::Matrix4d body_from_lidar = Eigen::Matrix4d::Identity();
+  // The LiDAR's elevation band: the one description of where its beams are, for the
+  // detector, the fusion's coverage, the density scaling and the simulator.
+  LidarFov lidar_fov;
   // The cameras, the primary first (see SensorRig::cameras); an empty list: no camera.
   std::vector<CameraConfig> cameras{CameraConfig{}};
   // World z of the floor (pipeline.floor fixed; with auto, the height used until the first

@@ -155,6 +155,7 @@ FusionResult fuse(const FusionInput& in, const FusionConfig& config,
   LidarCoverage coverage = config.lidar_coverage;
   coverage.origin = in.viewpoint;
   coverage.world_from_lidar = in.lidar_rotation;
+  coverage.fov = in.lidar_fov;
   std::vector<Detection> boxes;
   for (const std::vector<int>& group : matchGroups(in, config.iou_threshold)) {
     const bool has_lidar = group.front() < nl;

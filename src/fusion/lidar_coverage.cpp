@@ -17,15 +17,10 @@ bool LidarCoverage::covers(const Box3& box) const {
   const double range = (near - origin.head<2>()).norm();
   if (range < min_range || range > max_range) return false;
   // At the near face the beam band spans [z_lo, z_hi] in height.
-  const double z_lo = beamEdgeHeight(origin, world_from_lidar, near, min_elevation_deg);
-  const double z_hi = beamEdgeHeight(origin, world_from_lidar, near, max_elevation_deg);
+  const double z_lo = beamEdgeHeight(origin, world_from_lidar, near, fov.min_elevation_deg);
+  const double z_hi = beamEdgeHeight(origin, world_from_lidar, near, fov.max_elevation_deg);
   const double seen = std::min(hi.z(), z_hi) - std::max(lo.z(), z_lo);
   return seen >= std::min(min_visible_height, box.size.z());
-}
-
-double LidarCoverage::solidAngle() const {
-  const double deg = M_PI / 180.0;
-  return 2.0 * M_PI * (std::sin(max_elevation_deg * deg) - std::sin(min_elevation_deg * deg));
 }
 
 }  // namespace lvdot

@@ -36,6 +36,12 @@ template <class V>
 void visitRig(RigConfig& c, V& v) {
   v.field("body_from_lidar", c.body_from_lidar,
           "row-major 4x4 pose of the LiDAR in the body frame");
+  v.section("lidar_fov", [&] {
+    v.field("min_elevation_deg", c.lidar_fov.min_elevation_deg,
+            "deg, lower edge of the LiDAR's beams (its frame)", Range{-90, 90});
+    v.field("max_elevation_deg", c.lidar_fov.max_elevation_deg,
+            "deg, upper edge of the LiDAR's beams", Range{-90, 90});
+  });
   v.list("cameras", c.cameras, "RGB-D cameras, the primary first ([] for none)",
          [&](CameraConfig& camera) { visitCamera(camera, v); });
   v.field("floor_z", c.floor_z,
@@ -156,8 +162,8 @@ void visitLidar(LidarDetectorConfig& c, V& v) {
   v.field("max_object_size", c.max_object_size, "m, larger clusters are structure", kPositive);
   v.field("min_object_height", c.min_object_height, "m, flatter clusters are ignored",
           kNonNegative);
-  v.field("min_elevation_deg", c.min_elevation_deg,
-          "lower beam edge: flat clusters cut by it are kept (<= -90: off)", Range{-180.0, 90.0});
+  v.field("keep_fov_cut", c.keep_fov_cut,
+          "keep flat clusters cut by the lower edge of rig.lidar_fov");
   v.section("split", [&] { visitSplit(c.split, v); });
   v.section("walls", [&] { visitWalls(c.walls, v); });
   v.section("group_split", [&] { visitGroupSplit(c.group_split, v); });
@@ -288,14 +294,10 @@ void visitFusion(FusionConfig& c, V& v) {
   v.field("split_max_overlap", c.split_max_overlap,
           "column overlap above which a person box is behind another (no split)", kUnit);
   v.field("split_min_points", c.split_min_points, "points each split part keeps", Range{1, 1e6});
-  LidarCoverage& l = c.lidar_coverage;
+  LidarCoverage& l = c.lidar_coverage;  // its elevation band is rig.lidar_fov
   v.field("lidar_min_range", l.min_range, "m, nearer boxes are outside the LiDAR's coverage",
           kNonNegative);
   v.field("lidar_max_range", l.max_range, "m, farther boxes are outside its coverage", kPositive);
-  v.field("lidar_min_elevation_deg", l.min_elevation_deg, "lower edge of the beams",
-          Range{-90, 90});
-  v.field("lidar_max_elevation_deg", l.max_elevation_deg, "upper edge of the beams",
-          Range{-90, 90});
   v.field("lidar_min_visible_height", l.min_visible_height,
           "m of a box's height in the beams for the LiDAR to see it", kNonNegative);
 }

@@ -5,10 +5,12 @@
 #include <charconv>
 #include <cmath>
 #include <fstream>
+#include <iostream>
 #include <set>
 #include <sstream>
 #include <vector>
 
+#include "config_deprecated.hpp"
 #include "config_fields.hpp"
 
 namespace lvdot {
@@ -291,14 +293,16 @@ void checkRelations(const Config& c) {
     throw ConfigError("floor.min_radius", "must be less than floor.max_radius");
   if (c.lidar.stamp_at != "start" && c.lidar.stamp_at != "end")
     throw ConfigError("lidar.stamp_at", "expected start or end, got '" + c.lidar.stamp_at + "'");
-  const LidarCoverage& cov = c.fusion.lidar_coverage;
-  if (cov.min_elevation_deg >= cov.max_elevation_deg)
-    throw ConfigError("fusion.lidar_min_elevation_deg", "must be less than the max elevation");
+  const LidarFov& fov = c.rig.lidar_fov;
+  if (fov.min_elevation_deg >= fov.max_elevation_deg)
+    throw ConfigError("rig.lidar_fov.min_elevation_deg",
+                      "must be less than rig.lidar_fov.max_elevation_deg");
 }
 
 }  // namespace
 
-Config parseConfig(const std::string& text, const std::string& source) {
+Config parseConfig(const std::string& text, const std::string& source,
+                   std::vector<std::string>* warnings) {
   YAML::Node root;
   try {
     root = YAML::Load(text);
@@ -308,23 +312,32 @@ Config parseConfig(const std::string& text, const std::string& source) {
   Config config;
   if (!root || root.IsNull()) return config;
   if (!root.IsMap()) throw ConfigError("", source + ": expected a map of keys at the top level");
+  std::vector<std::string> notes;
   try {
+    const config_detail::DeprecatedKeys deprecated(root);
     Loader loader(root);
     config_detail::visitConfig(config, loader);
     loader.checkUnknown();
+    deprecated.apply(config, notes);
     checkRelations(config);
   } catch (const ConfigError& e) {
     throw e.in(source);
   }
+  for (const std::string& note : notes) {
+    if (warnings)
+      warnings->push_back(source + ": " + note);
+    else
+      std::cerr << "lvdot: warning: " << source << ": " << note << "\n";
+  }
   return config;
 }
 
-Config loadConfig(const std::string& path) {
+Config loadConfig(const std::string& path, std::vector<std::string>* warnings) {
   std::ifstream in(path);
   if (!in) throw ConfigError("", path + ": cannot open the configuration file");
   std::stringstream text;
   text << in.rdbuf();
-  return parseConfig(text.str(), path);
+  return parseConfig(text.str(), path, warnings);
 }
 
 }  // namespace lvdot

@@ -77,7 +77,8 @@ std::vector<Detection> LidarDetector::cluster(const Cloud& cloud, const Pose& wo
   ClusterLimits limits =
       clusterLimits(config_.max_object_size, config_.min_object_height, config_.roof_height,
                     config_.structure_top_margin, config_.split);
-  if (config_.min_elevation_deg > -90.0) limits.cut_elevation_deg = config_.min_elevation_deg;
+  if (config_.keep_fov_cut && fov_.min_elevation_deg > -90.0)
+    limits.cut_elevation_deg = fov_.min_elevation_deg;
   limits.ground_height = config_.ground_height;
   limits.walls = config_.walls;
   limits.groups = config_.group_split;

@@ -19,7 +19,7 @@ Pipeline::Pipeline(const Config& config, Mode mode, std::unique_ptr<Detector2D> 
       rig_(config.rig.toRig()),
       sync_(config.pipeline, mode, static_cast<int>(rig_.cameras.size()), config.lidar.deskew,
             color != nullptr),
-      lidar_(config.lidar, config.whole_box),
+      lidar_(config.lidar, config.whole_box, config.rig.lidar_fov),
       depth_(config.depth, config.udepth, config.ensemble, config.whole_box),
       color_(std::move(color)),
       tracker_(config.tracker, config.association, config.kalman, config.dynamic),
@@ -238,6 +238,7 @@ std::vector<Detection> Pipeline::fuseFrame(Detected& detected) {
   in.have_lidar = mode_ == Mode::kFused;
   in.viewpoint = detected.origin;
   in.lidar_rotation = detected.lidar_rotation;
+  in.lidar_fov = config_.rig.lidar_fov;
   if (in.have_lidar) {
     in.lidar = std::move(detected.lidar);
     in.visual = std::move(detected.visual);

@@ -46,10 +46,9 @@ LidarDetections Pipeline::detectScan(const LidarScan& scan, const Pose& world_fr
   Cloud kept = lidar_.preprocess(scan, world_from_lidar, &non_finite);
   const Cloud& points = lidar_window_.add(scan.stamp, std::move(kept), config_.lidar.integration_s,
                                           scan.points.size() - non_finite);
-  // Over the band of the rig's LiDAR (fusion.lidar_coverage).
-  const double scale =
-      densityScale(lidar_window_.returns(), config_.fusion.lidar_coverage.solidAngle(),
-                   config_.lidar.reference_density);
+  // Over the band of the rig's LiDAR (rig.lidar_fov).
+  const double scale = densityScale(lidar_window_.returns(), config_.rig.lidar_fov.solidAngle(),
+                                    config_.lidar.reference_density);
   LidarDetections det = lidar_.detectPoints(points, world_from_lidar, scale);
   det.non_finite = non_finite;
   return det;

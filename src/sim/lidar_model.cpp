@@ -101,8 +101,8 @@ class Pattern {
  public:
   explicit Pattern(const LidarOptions& o) {
     constexpr double deg = std::numbers::pi / 180.0;
-    s_lo_ = std::sin(o.min_elevation_deg * deg);
-    s_hi_ = std::sin(o.max_elevation_deg * deg);
+    s_lo_ = std::sin(o.fov.min_elevation_deg * deg);
+    s_hi_ = std::sin(o.fov.max_elevation_deg * deg);
   }
   // R2 sequence (Roberts 2018): alpha = (1/g, 1/g²) with g the plastic number.
   static constexpr double g = 1.32471795724474602596;

@@ -61,6 +61,7 @@ struct FusionInput {
   // coverage test and the viewpoint of re-estimated whole boxes.
   Eigen::Vector3d viewpoint = Eigen::Vector3d::Zero();
   Eigen::Matrix3d lidar_rotation = Eigen::Matrix3d::Identity();  // world_from_lidar's
+  LidarFov lidar_fov;  // the band of its beams (rig.lidar_fov), for the coverage test
 };
 
 struct FusionStats {

@@ -4,6 +4,7 @@
 #include <Eigen/Core>
 
 #include "lvdot/core/box.hpp"
+#include "lvdot/core/lidar_fov.hpp"
 
 namespace lvdot {
 
@@ -15,15 +16,14 @@ struct LidarCoverage {
   // Horizontal distance from the origin. Within a metre the Mid-360's -7° lower edge
   // passes above a person's knees but still hits the torso, so near boxes count too.
   double min_range = 0.3, max_range = 15.0;  // m
-  // Elevation band of the beams (Mid-360: -7° to 52°), in the LiDAR's frame.
-  double min_elevation_deg = -7.0, max_elevation_deg = 52.0;
+  // Elevation band of the beams, in the LiDAR's frame: the rig's (rig.lidar_fov, set per
+  // tick by fuse() from FusionInput::lidar_fov).
+  LidarFov fov;
   // A box is covered when at least this much of its height lies inside the beam band at
   // its distance: a few centimetres of a box's top in view give the LiDAR too few returns.
   double min_visible_height = 0.3;  // m
 
   bool covers(const Box3& box) const;
-  // The band's solid angle, full circle in azimuth (sr): 5.72 for the Mid-360's.
-  double solidAngle() const;
 };
 
 }  // namespace lvdot

@@ -3,6 +3,7 @@
 // rejected with the key's full name.
 #include <stdexcept>
 #include <string>
+#include <vector>
 
 #include "lvdot/config.hpp"
 
@@ -26,9 +27,12 @@ class ConfigError : public std::runtime_error {
 };
 
 // Reads a YAML file over the defaults; keys absent from the file keep their defaults.
-Config loadConfig(const std::string& path);
+// Deprecated keys (config_deprecated.hpp) are read as the keys that replaced them, with a
+// warning each, naming the file: into `warnings`, or printed on stderr when it is null.
+Config loadConfig(const std::string& path, std::vector<std::string>* warnings = nullptr);
 // The same from YAML text (`source` names it in messages).
-Config parseConfig(const std::string& yaml_text, const std::string& source = "<string>");
+Config parseConfig(const std::string& yaml_text, const std::string& source = "<string>",
+                   std::vector<std::string>* warnings = nullptr);
 // The effective configuration as YAML, each key with a short comment.
 std::string dumpConfig(const Config& config);
 

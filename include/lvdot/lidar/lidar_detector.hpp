@@ -4,6 +4,7 @@
 #include <string>
 
 #include "lvdot/core/dbscan.hpp"
+#include "lvdot/core/lidar_fov.hpp"
 #include "lvdot/core/pose.hpp"
 #include "lvdot/core/types.hpp"
 #include "lvdot/detection/box_clusters.hpp"
@@ -28,9 +29,9 @@ struct LidarDetectorConfig {
   DbscanConfig dbscan{0.3, 10, 5.0};               // radius (m), min points, density range (m)
   Eigen::Vector3d max_object_size{3.0, 3.0, 2.0};  // m, larger clusters are structure (walls)
   double min_object_height = 0.3;                  // m, flatter clusters are clutter on the floor
-  // ... unless their bottom lies on the beams' lower edge (Mid-360: -7°): cut by the field of
-  // view, like a cart's top seen from 3 m (box_clusters.hpp). <= -90 disables.
-  double min_elevation_deg = -7.0;  // deg
+  // ... unless their bottom lies on the lower edge of the beams (rig.lidar_fov): cut by the
+  // field of view, like a cart's top seen from 3 m (box_clusters.hpp). false: dropped too.
+  bool keep_fov_cut = true;
   // Clusters reaching within this of roof_height continue above the band: walls, pillars,
   // tall shelves seen between occlusion shadows, not obstacles that move. < 0 disables.
   double structure_top_margin = 0.05;  // m
@@ -70,8 +71,10 @@ struct LidarDetections {
 
 class LidarDetector {
  public:
-  LidarDetector(const LidarDetectorConfig& config, const WholeBoxConfig& box_config)
-      : config_(config), box_config_(box_config) {}
+  // `fov`: the LiDAR's elevation band (rig.lidar_fov).
+  LidarDetector(const LidarDetectorConfig& config, const WholeBoxConfig& box_config,
+                const LidarFov& fov = {})
+      : config_(config), box_config_(box_config), fov_(fov) {}
 
   // `world_from_lidar` is the LiDAR pose in the world at the scan's stamp.
   LidarDetections detect(const LidarScan& scan, const Pose& world_from_lidar) const;
@@ -97,6 +100,7 @@ class LidarDetector {
 
   LidarDetectorConfig config_;
   WholeBoxConfig box_config_;
+  LidarFov fov_;
 };
 
 }  // namespace lvdot

@@ -6,6 +6,7 @@
 #include <functional>
 #include <vector>
 
+#include "lvdot/core/lidar_fov.hpp"
 #include "lvdot/core/pose.hpp"
 #include "lvdot/core/rng.hpp"
 #include "lvdot/core/types.hpp"
@@ -15,9 +16,9 @@ namespace lvdot::sim {
 
 struct LidarOptions {
   bool enabled = true;
-  double rate = 10.0;  // scans per second
-  int points = 20000;  // rays per scan (before dropouts)
-  double min_elevation_deg = -7.0, max_elevation_deg = 52.0;
+  double rate = 10.0;         // scans per second
+  int points = 20000;         // rays per scan (before dropouts)
+  LidarFov fov;               // the elevation band of the rays (the pipeline's rig.lidar_fov)
   double range_sigma = 0.02;  // metres
   double dropout = 0.03;      // fraction of rays without a return
   double min_range = 0.1, max_range = 40.0;
