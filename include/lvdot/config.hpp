@@ -1,6 +1,9 @@
 #pragma once
 // Every parameter of lvdot in one struct, grouped by stage; each stage's defaults live
-// next to the stage. io/config_yaml.hpp reads and writes it as YAML.
+// next to the stage. io/config_yaml.hpp reads and writes it as YAML. What each key means,
+// its range and its YAML name are described once, in src/io/config_fields.hpp: the dump
+// (`lvdot config --dump`) and docs/config.md's table (`lvdot config --keys`) are made
+// from there; comments in the headers say why a default is what it is.
 #include <Eigen/Core>
 #include <array>
 #include <string>

@@ -1,4 +1,6 @@
-// dumpConfig: every key of the configuration as YAML, with its comment.
+// dumpConfig: every key of the configuration as YAML, with its comment; configKeyTable: the
+// same keys as the Markdown table of docs/config.md. Both walk config_fields.hpp, the one
+// description of each key.
 #include <charconv>
 #include <cmath>
 #include <sstream>
@@ -72,7 +74,6 @@ class Dumper {
 
   std::string str() const { return out_.str(); }
 
- private:
   static std::string format(double v) { return formatNumber(v); }
   static std::string format(int v) { return std::to_string(v); }
   static std::string format(std::uint64_t v) { return std::to_string(v); }
@@ -106,9 +107,71 @@ class Dumper {
     return s + "]";
   }
 
+ private:
   std::ostringstream out_;
   int indent_ = 0;
   bool item_start_ = false;
+};
+
+// A key's range as the table shows it ("" for none).
+std::string rangeText(const Range& r) {
+  std::ostringstream out;
+  if (r.lo == config_detail::kAny.lo && r.hi == config_detail::kAny.hi) return "";
+  if (r.hi != config_detail::kAny.hi)
+    out << "[" << formatNumber(r.lo) << ", " << formatNumber(r.hi) << "]";
+  else if (r.lo == config_detail::kPositive.lo)
+    out << "> 0";
+  else
+    out << ">= " << formatNumber(r.lo);
+  return out.str();
+}
+
+std::string cell(const std::string& text) {
+  std::string out;
+  for (char ch : text) {
+    if (ch == '|') out.push_back('\\');
+    out.push_back(ch);
+  }
+  return out;
+}
+
+// One Markdown row per key: dotted name, default, range, description.
+class KeyTable {
+ public:
+  template <class F>
+  void section(const std::string& name, F&& body) {
+    path_.push_back(name);
+    body();
+    path_.pop_back();
+  }
+
+  template <class T>
+  void field(const std::string& name, const T& value, const char* doc, Range range = {}) {
+    out_ << "| `" << key(name) << "` | `" << cell(Dumper::format(value)) << "` | "
+         << rangeText(range) << " | " << cell(doc) << " |\n";
+  }
+
+  // The list's row, then its items' keys as name[i].key with one item's defaults.
+  template <class T, class F>
+  void list(const std::string& name, std::vector<T>& items, const char* doc, F&& body) {
+    out_ << "| `" << key(name) << "` | " << items.size() << " item(s) |  | " << cell(doc) << " |\n";
+    T item = items.empty() ? T{} : items.front();
+    path_.push_back(name + "[i]");
+    body(item);
+    path_.pop_back();
+  }
+
+  std::string str() const { return out_.str(); }
+
+ private:
+  std::string key(const std::string& name) const {
+    std::string k;
+    for (const std::string& p : path_) k += p + ".";
+    return k + name;
+  }
+
+  std::vector<std::string> path_;
+  std::ostringstream out_;
 };
 
 }  // namespace
@@ -118,6 +181,13 @@ std::string dumpConfig(const Config& config) {
   Dumper dumper;
   config_detail::visitConfig(copy, dumper);
   return "# lvdot configuration (effective values)\n" + dumper.str();
+}
+
+std::string configKeyTable() {
+  Config defaults;
+  KeyTable table;
+  config_detail::visitConfig(defaults, table);
+  return "| key | default | range | description |\n|---|---|---|---|\n" + table.str();
 }
 
 }  // namespace lvdot

@@ -35,5 +35,8 @@ Config parseConfig(const std::string& yaml_text, const std::string& source = "<s
                    std::vector<std::string>* warnings = nullptr);
 // The effective configuration as YAML, each key with a short comment.
 std::string dumpConfig(const Config& config);
+// Every key with its default, range and description as a Markdown table (docs/config.md's,
+// printed by `lvdot config --keys`); like the dump, from src/io/config_fields.hpp.
+std::string configKeyTable();
 
 }  // namespace lvdot
