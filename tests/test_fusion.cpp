@@ -67,6 +67,10 @@ TEST(LidarCoverage, RangeAndBeamBand) {
   EXPECT_FALSE(c.covers(Box3{{1.15, 0, 0.15}, Eigen::Vector3d(0.3, 0.3, 0.3)}));
   EXPECT_TRUE(c.covers(Box3{{6.15, 0, 0.15}, Eigen::Vector3d(0.3, 0.3, 0.3)}));
   EXPECT_FALSE(c.covers(Box3{{3, 0, 0.85}, Eigen::Vector3d(NAN, 0.5, 1.7)}));
+  // With a lower edge at -30° (rig.lidar_fov) the beams reach that box's whole height.
+  c.fov.min_elevation_deg = -30.0;
+  EXPECT_TRUE(c.covers(Box3{{1.15, 0, 0.15}, Eigen::Vector3d(0.3, 0.3, 0.3)}));
+  EXPECT_NEAR(LidarFov{}.solidAngle(), 5.72, 0.005);  // the Mid-360's band
 }
 
 TEST(Fusion, MatchedVisualAndLidarBoxesBecomeOneEnclosingBox) {

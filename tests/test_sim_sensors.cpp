@@ -100,6 +100,22 @@ TEST(SimLidar, PatternDoesNotRepeatAcrossScans) {
   EXPECT_NE(lidarDirection(0, o), lidarDirection(20000, o));
 }
 
+// The rays stay inside the configured band (rig.lidar_fov, given as LidarOptions::fov).
+TEST(SimLidar, RaysFillTheFieldOfViewGiven) {
+  LidarOptions o;
+  o.fov = {-15.0, 15.0};
+  double lo = 90.0, hi = -90.0;
+  for (std::int64_t i = 0; i < 20000; ++i) {
+    const double el = std::asin(lidarDirection(i, o).z()) / kDeg;
+    lo = std::min(lo, el);
+    hi = std::max(hi, el);
+  }
+  EXPECT_GE(lo, -15.0 - 1e-9);
+  EXPECT_LE(hi, 15.0 + 1e-9);
+  EXPECT_LT(lo, -14.5);  // and reach its edges
+  EXPECT_GT(hi, 14.5);
+}
+
 // Body at (0, 0, 1), LiDAR 0.1 m above it: in the LiDAR frame the walls sit at x = ±5,
 // y = ±4 and the ceiling at z = 2.8 − 1.1; the floor lies beyond the −7° edge's reach
 // (1.1 m / tan 7° = 9 m), so it is never hit in this room.
