@@ -17,8 +17,10 @@ void visitTracker(TrackerConfig& c, V& v) {
           Range{0, 1000});
   v.field("coast_output_s", c.coast_output_s,
           "s after its last match a coasting track is still reported", kNonNegative);
-  v.field("coast_output_in_view_s", c.coast_output_in_view_s,
-          "s, the same while no reported track hides it from the sensor (0: off)", kNonNegative);
+  v.field(
+      "coast_output_in_view_s", c.coast_output_in_view_s,
+      "s a coasting track is reported while no reported track hides it from the sensor (0: off)",
+      kNonNegative);
   v.field("coast_constant_velocity", c.coast_constant_velocity,
           "drop the acceleration while coasting");
   v.field("max_tracks", c.max_tracks, "hard bound on live tracks", Range{1, 100000});
