@@ -9,8 +9,8 @@ TEST(Config, DefaultsMatchTheReference) {
   EXPECT_EQ(c.lidar.dbscan.min_points, 10);
   EXPECT_EQ(c.lidar.max_points, 3000);
   EXPECT_DOUBLE_EQ(c.lidar.sigma_dist, 6.0);
-  EXPECT_DOUBLE_EQ(c.lidar.ground_height, 0.2);
-  EXPECT_DOUBLE_EQ(c.lidar.roof_height, 2.0);
+  EXPECT_DOUBLE_EQ(c.structure.ground_height, 0.2);
+  EXPECT_DOUBLE_EQ(c.structure.roof_height, 2.0);
 }
 
 TEST(Config, OverridesKeysAndKeepsTheRest) {

@@ -199,20 +199,22 @@ TEST(GroupSplit, DisabledOrTooFewPointsLeavesTheCluster) {
   EXPECT_TRUE(splitGroup(sparse, GroupSplitConfig{}, WholeBoxConfig{}).empty());
 }
 
-TEST(GroupSplit, ConfigKeysPerDetectorAndTheirRanges) {
-  const Config c = parseConfig(
-      "lidar: {group_split: {enabled: false}}\n"
-      "depth: {group_split: {min_gap: 0.2}}\n"
-      "udepth: {group_split: {max_people: 3}}\n");
-  EXPECT_FALSE(c.lidar.group_split.enabled);
-  EXPECT_TRUE(c.depth.group_split.enabled);
-  EXPECT_DOUBLE_EQ(c.depth.group_split.min_gap, 0.2);
-  EXPECT_EQ(c.udepth.group_split.max_people, 3);
-  EXPECT_TRUE(Config{}.lidar.group_split.enabled);  // on by default
+TEST(GroupSplit, ConfigKeysSharedByTheDetectorsAndTheirRanges) {
+  const Config c = parseConfig("structure: {group_split: {enabled: false, max_people: 3}}\n");
+  EXPECT_FALSE(c.structure.group_split.enabled);
+  EXPECT_EQ(c.structure.group_split.max_people, 3);
+  EXPECT_DOUBLE_EQ(c.structure.group_split.min_gap, GroupSplitConfig{}.min_gap);
+  for (const GroupSplitConfig& g : {withStructure(c.lidar, c.structure).group_split,
+                                    withStructure(c.depth, c.structure).group_split,
+                                    withStructure(c.udepth, c.structure).group_split}) {
+    EXPECT_FALSE(g.enabled);
+    EXPECT_EQ(g.max_people, 3);
+  }
+  EXPECT_TRUE(Config{}.structure.group_split.enabled);  // on by default
   try {
-    parseConfig("lidar: {group_split: {max_people: 1}}\n", "test.yaml");
+    parseConfig("structure: {group_split: {max_people: 1}}\n", "test.yaml");
     FAIL() << "max_people 1 accepted";
   } catch (const ConfigError& e) {
-    EXPECT_EQ(e.key(), "lidar.group_split.max_people");
+    EXPECT_EQ(e.key(), "structure.group_split.max_people");
   }
 }

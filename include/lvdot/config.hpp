@@ -16,6 +16,7 @@
 #include "lvdot/depth/depth_dbscan_detector.hpp"
 #include "lvdot/depth/ensemble.hpp"
 #include "lvdot/depth/udepth_config.hpp"
+#include "lvdot/detection/structure.hpp"
 #include "lvdot/detection/whole_box.hpp"
 #include "lvdot/fusion/fusion.hpp"
 #include "lvdot/lidar/lidar_detector.hpp"
@@ -117,6 +118,10 @@ struct Config {
   RigConfig rig;
   PipelineConfig pipeline;
   FloorConfig floor;
+  // Height band, structure and split settings of the three detectors, one block: the
+  // pipeline gives it to each (withStructure), over the same fields of lidar, depth and
+  // udepth, which the configuration file no longer has.
+  StructureConfig structure;
   LidarDetectorConfig lidar;
   WholeBoxConfig whole_box;
   DepthDetectorConfig depth;

@@ -11,6 +11,11 @@
 
 namespace lvdot::config_detail {
 
+// Moves the structure settings of lidar, depth and udepth (their old places) to the
+// `structure` block in `root`, a warning each in `notes`. Throws ConfigError when one is
+// also given under structure, or two old places give one setting different values.
+void moveStructureKeys(YAML::Node& root, std::vector<std::string>& notes);
+
 class DeprecatedKeys {
  public:
   // Takes the old keys out of `root` (the loader would reject them as unknown).

@@ -136,12 +136,23 @@ void visitGroupSplit(GroupSplitConfig& c, V& v) {
 }
 
 template <class V>
+void visitStructure(StructureConfig& c, V& v) {
+  v.field("ground_height", c.ground_height, "m above the floor: at or below, points are floor");
+  v.field("roof_height", c.roof_height, "m above the floor: at or above, points are ceiling");
+  v.field("top_margin", c.top_margin,
+          "m, clusters reaching this close to roof_height are structure (< 0: off)");
+  v.field("max_object_size", c.max_object_size, "m, larger visible boxes are structure", kPositive);
+  v.field("min_object_height", c.min_object_height, "m, flatter visible boxes are clutter",
+          kNonNegative);
+  v.section("split", [&] { visitSplit(c.split, v); });
+  v.section("group_split", [&] { visitGroupSplit(c.group_split, v); });
+}
+
+template <class V>
 void visitLidar(LidarDetectorConfig& c, V& v) {
   v.field("min_range", c.min_range, "m, closer returns (the robot itself) are dropped",
           kNonNegative);
   v.field("max_range", c.max_range, "m, farther returns are dropped", kPositive);
-  v.field("ground_height", c.ground_height, "m above the floor: at or below, points are floor");
-  v.field("roof_height", c.roof_height, "m above the floor: at or above, points are ceiling");
   v.field("sigma_dist", c.sigma_dist, "m, thinning keeps a point with probability exp(-d/sigma^2)",
           kPositive);
   v.field("max_points", c.max_points, "N_max: the voxel filter caps the cloud at this size",
@@ -159,16 +170,9 @@ void visitLidar(LidarDetectorConfig& c, V& v) {
             "m, beyond it min_points falls with range squared (0: constant)", kNonNegative);
     v.field("min_points_far", c.dbscan.min_points_far, "least min_points far away", Range{1, 1e6});
   });
-  v.field("max_object_size", c.max_object_size, "m, larger clusters are structure", kPositive);
-  v.field("min_object_height", c.min_object_height, "m, flatter clusters are ignored",
-          kNonNegative);
   v.field("keep_fov_cut", c.keep_fov_cut,
           "keep flat clusters cut by the lower edge of rig.lidar_fov");
-  v.section("split", [&] { visitSplit(c.split, v); });
   v.section("walls", [&] { visitWalls(c.walls, v); });
-  v.section("group_split", [&] { visitGroupSplit(c.group_split, v); });
-  v.field("structure_top_margin", c.structure_top_margin,
-          "m, clusters reaching this close to roof_height are structure (< 0: off)");
   v.field("seed", c.seed, "thinning seed (the scan stamp is mixed in)");
   v.field("deskew", c.deskew, "move each point with the body pose at its own capture time");
   v.field("stamp_at", c.stamp_at, "start or end: the sweep end the header stamp marks");
@@ -198,8 +202,6 @@ void visitDepth(DepthDetectorConfig& c, V& v) {
   v.field("max_depth", c.max_depth, "m, farther pixels are ignored", kPositive);
   v.field("margin", c.margin, "px, image border left out", Range{0, 10000});
   v.field("stride", c.stride, "px, every stride-th row and column", Range{1, 64});
-  v.field("ground_height", c.ground_height, "m above the floor: at or below, points are floor");
-  v.field("roof_height", c.roof_height, "m above the floor: at or above, points are ceiling");
   v.field("voxel_size", c.voxel_size, "m, voxel filter", kPositive);
   v.field("voxel_min_points", c.voxel_min_points, "voxels with fewer samples are speckle",
           Range{1, 1e6});
@@ -208,14 +210,7 @@ void visitDepth(DepthDetectorConfig& c, V& v) {
     v.field("radius", c.dbscan.radius, "m, neighbourhood radius", kPositive);
     v.field("min_points", c.dbscan.min_points, "neighbours that make a core point", Range{1, 1e6});
   });
-  v.field("max_object_size", c.max_object_size, "m, larger clusters are structure", kPositive);
-  v.field("min_object_height", c.min_object_height, "m, flatter clusters are ignored",
-          kNonNegative);
-  v.field("structure_top_margin", c.structure_top_margin,
-          "m, clusters reaching this close to roof_height are structure (< 0: off)");
-  v.section("split", [&] { visitSplit(c.split, v); });
   v.section("walls", [&] { visitWalls(c.walls, v); });
-  v.section("group_split", [&] { visitGroupSplit(c.group_split, v); });
 }
 
 template <class V>
@@ -249,14 +244,6 @@ void visitUDepth(UDepthConfig& c, V& v) {
           Range{1, 1e6});
   v.field("box_from_points", c.box_from_points,
           "whole box from region points (else reference box)");
-  v.field("ground_height", c.ground_height, "m above the floor: at or below, points are floor");
-  v.field("roof_height", c.roof_height, "m above the floor: at or above, points are ceiling");
-  v.field("structure_top_margin", c.structure_top_margin,
-          "m, regions reaching this close to roof_height are structure (< 0: off)");
-  v.field("max_object_size", c.max_object_size, "m, larger boxes are structure", kPositive);
-  v.field("min_object_height", c.min_object_height, "m, flatter boxes are ignored", kNonNegative);
-  v.section("split", [&] { visitSplit(c.split, v); });
-  v.section("group_split", [&] { visitGroupSplit(c.group_split, v); });
   v.field("keep_map", c.keep_map, "keep the U-map for debug pictures");
 }
 
@@ -308,6 +295,7 @@ void visitConfig(Config& c, V& v) {
   v.section("rig", [&] { visitRig(c.rig, v); });
   v.section("pipeline", [&] { visitPipeline(c.pipeline, v); });
   v.section("floor", [&] { visitFloor(c.floor, v); });
+  v.section("structure", [&] { visitStructure(c.structure, v); });
   v.section("lidar", [&] { visitLidar(c.lidar, v); });
   v.section("whole_box", [&] { visitWholeBox(c.whole_box, v); });
   v.section("depth", [&] { visitDepth(c.depth, v); });

@@ -261,8 +261,8 @@ class Loader {
 void checkRelations(const Config& c) {
   if (c.lidar.min_range >= c.lidar.max_range)
     throw ConfigError("lidar.min_range", "must be less than lidar.max_range");
-  if (c.lidar.ground_height >= c.lidar.roof_height)
-    throw ConfigError("lidar.ground_height", "must be less than lidar.roof_height");
+  if (c.structure.ground_height >= c.structure.roof_height)
+    throw ConfigError("structure.ground_height", "must be less than structure.roof_height");
   if (c.depth.min_depth >= c.depth.max_depth)
     throw ConfigError("depth.min_depth", "must be less than depth.max_depth");
   if (c.udepth.min_depth >= c.udepth.max_depth)
@@ -314,6 +314,7 @@ Config parseConfig(const std::string& text, const std::string& source,
   if (!root.IsMap()) throw ConfigError("", source + ": expected a map of keys at the top level");
   std::vector<std::string> notes;
   try {
+    config_detail::moveStructureKeys(root, notes);
     const config_detail::DeprecatedKeys deprecated(root);
     Loader loader(root);
     config_detail::visitConfig(config, loader);
