@@ -67,7 +67,9 @@ struct Detection {
 struct DetectionFrame {
   double stamp = 0.0;
   std::vector<Detection> detections;
-  Eigen::Vector3d origin = Eigen::Vector3d::Zero();  // where the scene was seen from (world)
+  // Where the scene was seen from (world); NaN when unknown (det3d boxes without --bag),
+  // which turns off what needs the sensor's position (in-view coasting, range noise).
+  Eigen::Vector3d origin = Eigen::Vector3d::Zero();
   std::string frame_id = "map";  // the boxes' frame (the world frame once detected)
 };
 
