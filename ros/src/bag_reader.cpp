@@ -4,6 +4,7 @@
 #include <algorithm>
 #include <filesystem>
 
+#include "bag_reader_impl.hpp"
 #include "bag_setup.hpp"
 #include "cdr.hpp"
 #include "image_wire.hpp"
@@ -21,17 +22,7 @@ namespace lvdot::ros1 {
 
 namespace {
 
-enum class Role {
-  kLidar,
-  kLivox,
-  kDepth,
-  kDepthCompressed,
-  kColor,
-  kColorCompressed,
-  kOdometry,
-  kPose,
-  kTf
-};
+using detail::Role;
 
 std::unique_ptr<detail::MessageSource> openSource(const std::string& path) {
   std::error_code ec;
@@ -59,37 +50,6 @@ ImageView imageOf(const detail::RawMessage& raw) {
 }
 
 }  // namespace
-
-struct BagReader::Impl {
-  std::string path;
-  BagReaderOptions options;
-  std::unique_ptr<detail::MessageSource> source;
-  std::vector<TopicInfo> topics;
-  detail::TopicPlan plan;
-  detail::BagRig rig;
-  struct Stream {
-    Role role;
-    int camera = 0;
-  };
-  std::map<std::string, Stream> roles;
-  std::map<std::string, TopicCounts> counts;
-  std::map<const detail::Connection*, LivoxDecoder> livox;  // by connection: its definition
-  std::optional<TfPoses> tf;
-  detail::DepthBuffers depth_buffers;
-  ReorderBuffer buffer;
-  double begin = 0.0, end = 0.0, now = 0.0;
-  bool ended = false, finished = false;
-  std::optional<std::string> error;  // damage met while streaming, thrown once drained
-
-  Impl(const std::string& p, BagReaderOptions o)
-      : path(p), options(std::move(o)), buffer(options.reorder_window) {}
-
-  void accept(const detail::RawMessage& raw);
-  SensorMessage convert(Stream stream, const detail::RawMessage& raw);
-  std::vector<SensorMessage> convertTf(const detail::RawMessage& raw);
-  void countUnused();
-  void countUnreached();
-};
 
 SensorMessage BagReader::Impl::convert(Stream stream, const detail::RawMessage& raw) {
   const std::string& topic = raw.connection->topic;
@@ -309,95 +269,6 @@ std::optional<BagMessage> BagReader::nextMessage() {
     throw BagError(error);
   }
   return std::nullopt;
-}
-
-const std::string& BagReader::path() const {
-  return impl_->path;
-}
-const std::vector<TopicInfo>& BagReader::topics() const {
-  return impl_->topics;
-}
-const SensorRig& BagReader::rig() const {
-  return impl_->rig.rig;
-}
-const RigSources& BagReader::rigSources() const {
-  return impl_->rig.sources;
-}
-const FrameIds& BagReader::frames() const {
-  return impl_->rig.frames;
-}
-bool BagReader::hasLidar() const {
-  return impl_->plan.lidar;
-}
-bool BagReader::hasDepth() const {
-  const auto& c = impl_->plan.cameras;
-  return std::any_of(c.begin(), c.end(), [](const detail::CameraPlan& p) { return bool(p.depth); });
-}
-bool BagReader::hasColor() const {
-  const auto& c = impl_->plan.cameras;
-  return std::any_of(c.begin(), c.end(), [](const detail::CameraPlan& p) { return bool(p.color); });
-}
-bool BagReader::hasDepth(std::size_t camera) const {
-  return camera < impl_->plan.cameras.size() && bool(impl_->plan.cameras[camera].depth);
-}
-bool BagReader::hasColor(std::size_t camera) const {
-  return camera < impl_->plan.cameras.size() && bool(impl_->plan.cameras[camera].color);
-}
-const std::string& BagReader::odometryTopic() const {
-  return impl_->plan.odom;
-}
-const std::string& BagReader::lidarTopic() const {
-  return impl_->options.topics.lidar;
-}
-
-StreamRole BagReader::roleOf(const std::string& topic) const {
-  const auto it = impl_->roles.find(topic);
-  if (it == impl_->roles.end()) return StreamRole::kNone;
-  switch (it->second.role) {
-    case Role::kLidar:
-    case Role::kLivox:
-      return StreamRole::kLidar;
-    case Role::kDepth:
-    case Role::kDepthCompressed:
-      return StreamRole::kDepth;
-    case Role::kColor:
-    case Role::kColorCompressed:
-      return StreamRole::kColor;
-    default:
-      return StreamRole::kPose;
-  }
-}
-
-PoseSource BagReader::poseSource() const {
-  switch (impl_->plan.pose) {
-    case detail::PoseStream::kOdometry:
-    case detail::PoseStream::kPose:
-      return PoseSource::kOdometry;
-    case detail::PoseStream::kTf:
-      return PoseSource::kTf;
-    case detail::PoseStream::kStatic:
-      break;
-  }
-  return PoseSource::kStatic;
-}
-const std::map<std::string, TopicCounts>& BagReader::counts() const {
-  return impl_->counts;
-}
-const std::vector<std::string>& BagReader::warnings() const {
-  return impl_->rig.warnings;
-}
-bool BagReader::indexed() const {
-  return impl_->source->indexed();
-}
-std::string BagReader::damage() const {
-  return impl_->source->damage();
-}
-
-double BagReader::progress() const {
-  const Impl& s = *impl_;
-  if (s.finished) return 1.0;
-  if (!(s.end > s.begin)) return 0.0;
-  return std::clamp((s.now - s.begin) / (s.end - s.begin), 0.0, 1.0);
 }
 
 }  // namespace lvdot::ros1
