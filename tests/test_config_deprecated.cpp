@@ -2,6 +2,7 @@
 // one warning each naming it, and a file cannot give the same setting two values.
 #include <gtest/gtest.h>
 
+#include "config_error_of.hpp"
 #include "lvdot/io/config_yaml.hpp"
 
 using namespace lvdot;
@@ -9,12 +10,7 @@ using namespace lvdot;
 namespace {
 
 std::string errorOf(const std::string& yaml) {
-  try {
-    parseConfig(yaml, "test.yaml", nullptr);
-  } catch (const ConfigError& e) {
-    return e.key() + " | " + e.what();
-  }
-  return "no error";
+  return configErrorOf(yaml);
 }
 
 }  // namespace

@@ -3,6 +3,7 @@
 // keys load as that block's, with a warning each, and cannot give one setting two values.
 #include <gtest/gtest.h>
 
+#include "config_error_of.hpp"
 #include "lvdot/io/config_yaml.hpp"
 
 using namespace lvdot;
@@ -10,12 +11,7 @@ using namespace lvdot;
 namespace {
 
 std::string errorOf(const std::string& yaml) {
-  try {
-    parseConfig(yaml, "test.yaml", nullptr);
-  } catch (const ConfigError& e) {
-    return e.key() + " | " + e.what();
-  }
-  return "no error";
+  return configErrorOf(yaml);
 }
 
 StructureConfig unusual() {
