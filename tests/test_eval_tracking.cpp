@@ -79,6 +79,56 @@ TEST(EvalTracking, MotaWorkedExample) {
   EXPECT_DOUBLE_EQ(t.f1, 5.0 / 6.0);
 }
 
+// CLEAR-MOT keeps a correspondence while it stays within the threshold: a second box that
+// overlaps the person better for a while is a false positive, not a switch there and back.
+TEST(EvalTracking, KeptCorrespondenceIsNoSwitch) {
+  std::vector<TruthFrame> truth;
+  std::vector<ObstacleFrame> out{outputFrame(0, {prediction(5, box(3.0))})};
+  for (int k = 0; k < 4; ++k) truth.push_back(truthAt(k, {1}));
+  // Frames 1, 2: track 5 off by 0.3 m (IoU 0.54), track 6 right on the person (IoU 1).
+  for (int k = 1; k < 3; ++k)
+    out.push_back(outputFrame(k, {prediction(5, box(3.3)), prediction(6, box(3.0))}));
+  out.push_back(outputFrame(3, {prediction(5, box(3.0))}));
+  const EvalResult r = evaluate(truth, out);
+  EXPECT_EQ(r.id_switches, 0);
+  EXPECT_EQ(r.gt_objects, 4);
+  EXPECT_DOUBLE_EQ(r.mota, 1.0 - 2.0 / 4.0);  // the two frames' second box are FPs
+  // The detection tables keep the best-IoU pairs: track 6's boxes, error 0 there.
+  EXPECT_EQ(at(r, 0.3).tp, 4);
+  EXPECT_DOUBLE_EQ(at(r, 0.3).position_error, 0.0);
+}
+
+TEST(EvalTracking, CorrespondenceBelowThresholdIsTakenOver) {
+  // Track 5 drifts to 0.8 m off (IoU 0.11 < 0.3): from then on track 6 has the person, and
+  // that is one switch; it stays with 6 once 5 comes back near.
+  std::vector<TruthFrame> truth;
+  for (int k = 0; k < 4; ++k) truth.push_back(truthAt(k, {1}));
+  const std::vector<ObstacleFrame> out{
+      outputFrame(0, {prediction(5, box(3.0))}),
+      outputFrame(1, {prediction(5, box(3.8)), prediction(6, box(3.0))}),
+      outputFrame(2, {prediction(5, box(3.2)), prediction(6, box(3.1))}),
+      outputFrame(3, {prediction(5, box(3.0)), prediction(6, box(3.2))})};
+  const EvalResult r = evaluate(truth, out);
+  EXPECT_EQ(r.id_switches, 1);
+  EXPECT_DOUBLE_EQ(r.mota, 1.0 - 4.0 / 4.0);  // 1 switch and 3 FPs over 4 objects
+}
+
+TEST(EvalTracking, MatchFrameKeepingPrefersThePreviousPair) {
+  const std::vector<TruthObject> truth{object(1, box(3.0))};
+  const std::vector<Obstacle> preds{prediction(5, box(3.3)), prediction(6, box(3.0))};
+  const FrameMatch fresh = matchFrameKeeping(preds, truth, 0.3, {});
+  ASSERT_EQ(fresh.pairs.size(), 1u);
+  EXPECT_EQ(fresh.pairs[0].first, 1);  // best IoU without a history
+  const FrameMatch kept = matchFrameKeeping(preds, truth, 0.3, {{1, 5}});
+  ASSERT_EQ(kept.pairs.size(), 1u);
+  EXPECT_EQ(kept.pairs[0].first, 0);
+  EXPECT_EQ(kept.fp, 1);
+  // Below the threshold the history does not hold it.
+  const FrameMatch below = matchFrameKeeping(preds, truth, 0.6, {{1, 5}});
+  ASSERT_EQ(below.pairs.size(), 1u);
+  EXPECT_EQ(below.pairs[0].first, 1);
+}
+
 TEST(EvalReport, JsonHasStableFields) {
   const auto [truth, out] = randomScene(11);
   const EvalResult r = evaluate(truth, out);

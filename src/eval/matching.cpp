@@ -79,16 +79,29 @@ int StampIndex::nearest(double stamp, double max_gap) const {
   return best;
 }
 
-FrameMatch matchFrame(const std::vector<Obstacle>& predictions,
-                      const std::vector<TruthObject>& truth, double tau) {
+namespace {
+
+// Weight of a correspondence kept from the previous frame (TrackEval's): larger than any
+// sum of IoUs of one frame's other pairs.
+constexpr double kKeptWeight = 1000.0;
+
+FrameMatch matchWeighted(const std::vector<Obstacle>& predictions,
+                         const std::vector<TruthObject>& truth, double tau,
+                         const std::map<int, int>* previous) {
   FrameMatch m;
   const int np = static_cast<int>(predictions.size()), nt = static_cast<int>(truth.size());
   const double inf = std::numeric_limits<double>::infinity();
+  const auto kept = [&](int p, int t) {
+    if (previous == nullptr) return false;
+    const auto it = previous->find(truth[t].id);
+    return it != previous->end() && it->second == predictions[p].id;
+  };
   Eigen::MatrixXd cost = Eigen::MatrixXd::Constant(np, nt, inf);
   for (int p = 0; p < np; ++p) {
     for (int t = 0; t < nt; ++t) {
       const double v = iou(predictions[p].box, truth[t].box);
-      if (v > 0.0 && v >= tau) cost(p, t) = -v;  // NaN IoU fails both tests
+      if (!(v > 0.0 && v >= tau)) continue;  // NaN IoU fails both tests
+      cost(p, t) = kept(p, t) ? -(kKeptWeight + v) : -v;
     }
   }
   if (np > 0 && nt > 0) m.pairs = solveAssignment(cost, inf);
@@ -105,6 +118,19 @@ FrameMatch matchFrame(const std::vector<Obstacle>& predictions,
   m.fp = np - static_cast<long>(m.pairs.size());
   m.fn = observable - m.tp;
   return m;
+}
+
+}  // namespace
+
+FrameMatch matchFrame(const std::vector<Obstacle>& predictions,
+                      const std::vector<TruthObject>& truth, double tau) {
+  return matchWeighted(predictions, truth, tau, nullptr);
+}
+
+FrameMatch matchFrameKeeping(const std::vector<Obstacle>& predictions,
+                             const std::vector<TruthObject>& truth, double tau,
+                             const std::map<int, int>& previous) {
+  return matchWeighted(predictions, truth, tau, &previous);
 }
 
 }  // namespace lvdot

@@ -79,6 +79,15 @@ long countSwitches(const FrameMatch& m, const std::vector<Obstacle>& predictions
   return switches;
 }
 
+// Truth id -> prediction id of one frame's true positives.
+std::map<int, int> truePositiveIds(const FrameMatch& m, const std::vector<Obstacle>& predictions,
+                                   const std::vector<TruthObject>& truth) {
+  std::map<int, int> ids;
+  for (const auto& [p, t] : m.pairs)
+    if (truth[t].observable) ids[truth[t].id] = predictions[p].id;
+  return ids;
+}
+
 nlohmann::json numberOrNull(double v) {
   return std::isfinite(v) ? nlohmann::json(v) : nullptr;
 }
@@ -130,7 +139,8 @@ EvalResult evaluateScored(const std::vector<TruthFrame>& truth,
   result.mot_iou = options.mot_iou;
   std::vector<Tally> main(options.thresholds.size()), curve(options.curve.size());
   Tally mot;
-  std::map<int, int> last_match;
+  std::map<int, int> last_match;      // truth id -> prediction id of its last true positive
+  std::map<int, int> previous_match;  // the same for the previous truth frame's alone
   TrackQualityCounter quality;
   std::vector<HotaFrame> hota_frames;
   hota_frames.reserve(truth.size());
@@ -150,9 +160,11 @@ EvalResult evaluateScored(const std::vector<TruthFrame>& truth,
       main[i].add(matchFrame(predictions, frame.objects, options.thresholds[i]));
     for (std::size_t i = 0; i < curve.size(); ++i)
       curve[i].add(matchFrame(predictions, frame.objects, options.curve[i]));
-    const FrameMatch m = matchFrame(predictions, frame.objects, options.mot_iou);
+    const FrameMatch m =
+        matchFrameKeeping(predictions, frame.objects, options.mot_iou, previous_match);
     mot.add(m);
     result.id_switches += countSwitches(m, predictions, frame.objects, last_match);
+    previous_match = truePositiveIds(m, predictions, frame.objects);
     quality.addFrame(m, frame.objects);
     hota_frames.push_back(hotaFrame(predictions, frame.objects));
   }

@@ -1,6 +1,7 @@
 #pragma once
 // The per-frame steps of the metrics (docs/formats.md §6): which output line belongs to a truth
 // frame, and the one-to-one IoU matching of its obstacles to the truth objects.
+#include <map>
 #include <utility>
 #include <vector>
 
@@ -40,5 +41,16 @@ struct FrameMatch {
 // assignment). Pairs with IoU 0 never match, even for tau <= 0.
 FrameMatch matchFrame(const std::vector<Obstacle>& predictions,
                       const std::vector<TruthObject>& truth, double tau);
+
+// CLEAR-MOT's matching (Bernardin and Stiefelhagen 2008; TrackEval's clear.py): a
+// correspondence of the previous frame is kept while its IoU still reaches tau, and only
+// the rest is matched as matchFrame does. `previous` maps a truth object's id to the
+// prediction id it was a true positive of in the previous truth frame. As TrackEval, a
+// kept pair weighs 1000 + IoU in the assignment, so another prediction with a larger IoU
+// does not take the object over (which would count an identity switch every time two boxes
+// overlap one person by turns).
+FrameMatch matchFrameKeeping(const std::vector<Obstacle>& predictions,
+                             const std::vector<TruthObject>& truth, double tau,
+                             const std::map<int, int>& previous);
 
 }  // namespace lvdot
