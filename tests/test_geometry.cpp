@@ -94,6 +94,28 @@ TEST(Geometry, AssignmentIsOptimalNotGreedy) {
   EXPECT_EQ(pairs[1], std::make_pair(1, 0));
 }
 
+TEST(Geometry, OptionalAssignmentLeavesPoorPairsOut) {
+  // Row 0 fits column 0 well (0.1); the only other pairs are poor (0.9 each). The most pairs
+  // are (0,1) + (1,0) = 1.8; with 1.0 for a row and a column left out, (0,0) alone and one
+  // row and column out cost 0.1 + 1.0 = 1.1 and win.
+  Eigen::MatrixXd cost(2, 2);
+  cost << 0.1, 0.9, 0.9, 100;
+  EXPECT_EQ(solveAssignment(cost, 50).size(), 2u);
+  const auto optional = solveAssignmentOptional(cost, 50, 1.0);
+  ASSERT_EQ(optional.size(), 1u);
+  EXPECT_EQ(optional[0], std::make_pair(0, 0));
+  // Left out costing more than the two poor pairs' excess, the two pairs come back.
+  EXPECT_EQ(solveAssignmentOptional(cost, 50, 2.0).size(), 2u);
+  // A pair costing the unmatched cost or more is never taken; forbidden and NaN neither.
+  Eigen::MatrixXd single(1, 3);
+  single << 1.5, 60, std::nan("");
+  EXPECT_TRUE(solveAssignmentOptional(single, 50, 1.5).empty());
+  const auto one = solveAssignmentOptional(single.transpose(), 50, 1.6);  // rows > columns
+  ASSERT_EQ(one.size(), 1u);
+  EXPECT_EQ(one[0], std::make_pair(0, 0));
+  EXPECT_TRUE(solveAssignmentOptional(Eigen::MatrixXd(3, 0), 50, 1.0).empty());
+}
+
 TEST(Geometry, AssignmentRespectsForbiddenAndRectangular) {
   Eigen::MatrixXd cost(3, 2);
   cost << 1, 100, 100, 100, 100, 0.5;

@@ -241,5 +241,31 @@ TEST(TrackingBoxes, BoxGateFromLastSeenCoversAPersonWhoStopped) {
   EXPECT_EQ(boxCost(config, track, stopped), kForbidden);
 }
 
+TEST(TrackingBoxes, UnmatchedCostStopsTwoTracksTradingPeople) {
+  // Person A's track predicted at (0, 0), person B's 0.8 m behind at (0, 0.8); B is missed
+  // this frame, A's box is on A and a newly seen person stands 0.75 m aside at (0.75, 0). The
+  // most pairs give B's track A's box and A's track the new person (each 0.75-0.8 m off);
+  // weighing each pair against leaving a track and a box out keeps A on A.
+  AssociationConfig config;
+  config.box_gate = 0.8;
+  auto candidate = [](double x, double y) {
+    TrackCandidate t;
+    t.expected.center = Eigen::Vector3d(x, y, 0.85);
+    t.expected.size = Eigen::Vector3d(0.5, 0.5, 1.7);
+    return t;
+  };
+  const std::vector<TrackCandidate> tracks{candidate(0, 0), candidate(0, 0.8)};
+  std::vector<FeatureInput> boxes{tracks[0].expected, tracks[0].expected};
+  boxes[0].center.y() = 0.05;  // A's box
+  boxes[1].center.x() = 0.75;  // the new person's
+  const auto most = associate(config, tracks, boxes, 0.1);
+  ASSERT_EQ(most.size(), 2u);
+  EXPECT_EQ(most[0], std::make_pair(0, 1));  // A's track on the new person
+  config.unmatched_cost = 1.2;
+  const auto weighed = associate(config, tracks, boxes, 0.1);
+  ASSERT_EQ(weighed.size(), 1u);
+  EXPECT_EQ(weighed[0], std::make_pair(0, 0));
+}
+
 }  // namespace
 }  // namespace lvdot

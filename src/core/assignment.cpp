@@ -88,4 +88,27 @@ std::vector<std::pair<int, int>> solveAssignment(const Eigen::MatrixXd& cost, do
   return pairs;
 }
 
+std::vector<std::pair<int, int>> solveAssignmentOptional(const Eigen::MatrixXd& cost,
+                                                         double forbidden, double unpaired) {
+  std::vector<std::pair<int, int>> pairs;
+  if (cost.rows() == 0 || cost.cols() == 0) return pairs;
+  // A pair's gain over leaving both out is cost - unpaired < 0; a pair with no gain (or a
+  // forbidden one) costs 0, the same as leaving it out. A full assignment of these costs
+  // is then an optimal optional one once its zero-cost pairs are dropped.
+  const bool transpose = cost.rows() > cost.cols();
+  Eigen::MatrixXd a = transpose ? Eigen::MatrixXd(cost.transpose()) : cost;
+  for (Eigen::Index i = 0; i < a.size(); ++i) {
+    double& c = a.data()[i];
+    c = std::isfinite(c) && c < forbidden ? std::min(c - unpaired, 0.0) : 0.0;
+  }
+  const std::vector<int> match = hungarian(a);
+  for (int r = 0; r < static_cast<int>(match.size()); ++r) {
+    const int c = match[r];
+    if (c < 0 || !(a(r, c) < 0.0)) continue;
+    pairs.emplace_back(transpose ? c : r, transpose ? r : c);
+  }
+  std::sort(pairs.begin(), pairs.end());
+  return pairs;
+}
+
 }  // namespace lvdot

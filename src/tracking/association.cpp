@@ -95,7 +95,10 @@ Eigen::MatrixXd associationCost(const AssociationConfig& config,
 std::vector<std::pair<int, int>> associate(const AssociationConfig& config,
                                            const std::vector<TrackCandidate>& tracks,
                                            const std::vector<FeatureInput>& detections, double dt) {
-  return solveAssignment(associationCost(config, tracks, detections, dt), kForbidden);
+  const Eigen::MatrixXd cost = associationCost(config, tracks, detections, dt);
+  if (config.unmatched_cost > 0.0)
+    return solveAssignmentOptional(cost, kForbidden, config.unmatched_cost);
+  return solveAssignment(cost, kForbidden);
 }
 
 }  // namespace lvdot

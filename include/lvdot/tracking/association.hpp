@@ -43,6 +43,11 @@ struct AssociationConfig {
   // predicted, stopped, or anything between. A young track's velocity, from a few noisy
   // boxes, can be wrong by metres a second, and people stop at doors and each other.
   bool box_gate_from_last_seen = false;
+  // Cost of leaving a track and a detection both unmatched, against which each pair's cost
+  // is weighed (solveAssignmentOptional): a box at the edge of the gate costs 1 + its size
+  // term. 0: as many pairs as the gates allow, however poor (two tracks would trade their
+  // people to give a newly seen one a track).
+  double unmatched_cost = 0.0;
 };
 
 // What the association needs to know of a track.
