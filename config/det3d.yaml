@@ -4,9 +4,9 @@
 # in plain view need it; without it they are off and the rest applies.)
 # A learned detector misses people in bursts and reports clutter and duplicates. Measured on
 # the noisy det3d.jsonl of `lvdot sim` (office, corridor, crowd, moving_robot; 20 s each;
-# `lvdot eval --all-obstacles`, IoU 0.3), held-out seeds 31-35 (104 true tracks): MOTA 0.933
-# with 12 identity switches, against 0.669 / 566 for the AB3DMOT baseline (`--tracker
-# ab3dmot`) and 0.999 on the same boxes without noise. Tables and commands in
+# `lvdot eval --all-obstacles`, IoU 0.3), fresh held-out seeds 41-45 (101 true tracks): MOTA
+# 0.928 with 14 identity switches, against 0.675 / 551 for the AB3DMOT baseline (`--tracker
+# ab3dmot`) and 0.997 on the same boxes without noise. Tables and commands in
 # docs/benchmarks.md.
 tracker:
   max_coast_seconds: 2.0  # keep a lost person's track through a burst of misses
@@ -22,6 +22,7 @@ association:
   box_gate_per_second: 0.8
   box_gate_from_last_seen: true  # an unseen person may have stopped: gate the whole way
   unmatched_cost: 1.2     # two poor pairs do not beat one good pair and a new track
+  box_unseen_weight: 0.25 # a track seen just now explains a box better than a coasting one
 kalman:                   # boxes jitter more than clusters: smoother, near constant velocity
   r_pos: 0.03             # at range_noise_ref_m, and when the sensor's position is unknown
   r_vel: 0.9

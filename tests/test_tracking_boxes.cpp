@@ -267,5 +267,30 @@ TEST(TrackingBoxes, UnmatchedCostStopsTwoTracksTradingPeople) {
   EXPECT_EQ(weighed[0], std::make_pair(0, 0));
 }
 
+TEST(TrackingBoxes, UnseenWeightPrefersTheTrackSeenJustNow) {
+  // One box between two tracks: one seen last frame, 0.3 m off; one unseen for 0.5 s (its
+  // gate 1.5 m), 0.1 m off. Relative to their gates the unseen one is nearer; weighing in
+  // its wider spread gives the box to the track seen just now.
+  AssociationConfig config;  // gate 1 m + 1 m/s unseen
+  TrackCandidate seen, unseen;
+  seen.expected.center = Eigen::Vector3d(0.3, 0, 0.85);
+  seen.expected.size = Eigen::Vector3d(0.5, 0.5, 1.7);
+  unseen.expected = seen.expected;
+  unseen.expected.center.x() = -0.1;
+  unseen.unseen_seconds = 0.5;
+  FeatureInput box = seen.expected;
+  box.center.x() = 0.0;
+  const std::vector<TrackCandidate> tracks{seen, unseen};
+  const auto plain = associate(config, tracks, {box}, 0.1);
+  ASSERT_EQ(plain.size(), 1u);
+  EXPECT_EQ(plain[0].first, 1);
+  config.box_unseen_weight = 0.25;
+  EXPECT_NEAR(boxCost(config, unseen, box), (0.1 / 1.5) * (0.1 / 1.5) + 0.5 * std::log(1.5), 1e-12);
+  EXPECT_DOUBLE_EQ(boxCost(config, seen, box), 0.09);  // no spread term when just seen
+  const auto weighed = associate(config, tracks, {box}, 0.1);
+  ASSERT_EQ(weighed.size(), 1u);
+  EXPECT_EQ(weighed[0].first, 0);
+}
+
 }  // namespace
 }  // namespace lvdot

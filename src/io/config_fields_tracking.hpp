@@ -70,6 +70,10 @@ void visitAssociation(AssociationConfig& c, V& v) {
           "an unseen track's box distance from the segment last seen -> predicted");
   v.field("box_size_weight", c.box_size_weight,
           "cost per unit of relative size change of a box pair", kNonNegative);
+  v.field("box_unseen_weight", c.box_unseen_weight,
+          "weight of 2 ln(gate / box_gate) added to a box pair's cost: a track unseen for a "
+          "while explains a box less well",
+          kNonNegative);
   v.field("unmatched_cost", c.unmatched_cost,
           "cost of a track and a detection both left unmatched, against which pairs are weighed "
           "(0: as many pairs as the gates allow)",

@@ -63,7 +63,10 @@ double boxCost(const AssociationConfig& config, const TrackCandidate& track,
     if (big > 0.0)
       change = std::max(change, std::abs(track.expected.size[i] - detection.size[i]) / big);
   }
-  return (distance / gate) * (distance / gate) + config.box_size_weight * change;
+  // A Gaussian's negative log-likelihood also grows with its spread: the log term makes a
+  // track unseen for a while (wide gate) explain a box less well than one seen just now.
+  const double spread = config.box_unseen_weight * 2.0 * std::log(gate / config.box_gate);
+  return (distance / gate) * (distance / gate) + config.box_size_weight * change + spread;
 }
 
 Eigen::MatrixXd associationCost(const AssociationConfig& config,

@@ -43,6 +43,8 @@ struct AssociationConfig {
   // predicted, stopped, or anything between. A young track's velocity, from a few noisy
   // boxes, can be wrong by metres a second, and people stop at doors and each other.
   bool box_gate_from_last_seen = false;
+  // Weight of 2 ln(gate / box_gate) added to a box pair's cost (0: none).
+  double box_unseen_weight = 0.0;
   // Cost of leaving a track and a detection both unmatched, against which each pair's cost
   // is weighed (solveAssignmentOptional): a box at the edge of the gate costs 1 + its size
   // term. 0: as many pairs as the gates allow, however poor (two tracks would trade their
