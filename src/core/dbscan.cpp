@@ -104,9 +104,10 @@ std::vector<int> dbscan(const Cloud& points, const DbscanConfig& config) {
           std::uint64_t hits = 0;
           for (int t = 0; t < count; ++t) {
             const int m = base + t;
-            const bool hit =
-                (sorted_labels[m] == kNoise) & (coords.distanceSq(m, px, py, pz) <= radius_sq);
-            hits |= std::uint64_t{hit} << t;
+            // `&` of the two as integers: both evaluated, no branch (and no clang warning).
+            const std::uint64_t hit = std::uint64_t{sorted_labels[m] == kNoise} &
+                                      std::uint64_t{coords.distanceSq(m, px, py, pz) <= radius_sq};
+            hits |= hit << t;
           }
           for (; hits != 0; hits &= hits - 1) {
             const int m = base + std::countr_zero(hits);
