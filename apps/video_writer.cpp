@@ -102,6 +102,7 @@ class VideoSink : public ResultSink {
   const cv::Mat& render(const CameraShot& shot) {
     VideoScene scene;
     scene.image = shot.image;
+    scene.metres_per_unit = shot.metres_per_unit;
     scene.camera = camera_;
     scene.have_pose = shot.world_from_body.has_value();
     if (shot.world_from_body) {

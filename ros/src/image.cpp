@@ -5,6 +5,8 @@
 #include <cstdint>
 #include <cstring>
 
+#include "lvdot/core/depth_pixels.hpp"
+
 namespace lvdot::ros1 {
 
 namespace {
@@ -101,21 +103,25 @@ ColorImage toColorImage(const ImageView& image, const std::string& topic) {
 }
 
 msg::Image toDepthImage(const DepthFrame& frame, const std::string& frame_id) {
-  if (frame.depth.type() != CV_32FC1 || frame.depth.empty())
-    throw ConversionError("depth frame to write is not a non-empty CV_32FC1 image");
+  const bool units = frame.depth.type() == CV_16UC1 && frame.metres_per_unit > 0.0f;
+  if (frame.depth.empty() || !(frame.depth.type() == CV_32FC1 || units))
+    throw ConversionError(
+        "depth frame to write is not a non-empty CV_32FC1 image or CV_16UC1 one with a scale");
   msg::Image image = header(frame.stamp, frame_id, frame.depth.cols, frame.depth.rows);
   image.encoding = "16UC1";
   image.is_bigendian = std::endian::native == std::endian::big ? 1 : 0;
   image.step = image.width * 2;
   image.data.resize(std::size_t{image.step} * image.height);
-  for (int v = 0; v < frame.depth.rows; ++v) {
-    const float* in = frame.depth.ptr<float>(v);
-    std::uint8_t* out = image.data.data() + std::size_t(v) * image.step;
-    for (int u = 0; u < frame.depth.cols; ++u) {
-      const std::uint16_t mm = millimetres(in[u]);
-      std::memcpy(out + 2 * u, &mm, 2);  // host order, as is_bigendian says
+  visitDepthRows(frame, [&](const auto& rows) {  // through metres: any scale to mm
+    for (int v = 0; v < frame.depth.rows; ++v) {
+      const auto in = rows[v];
+      std::uint8_t* out = image.data.data() + std::size_t(v) * image.step;
+      for (int u = 0; u < frame.depth.cols; ++u) {
+        const std::uint16_t mm = millimetres(in[u]);
+        std::memcpy(out + 2 * u, &mm, 2);  // host order, as is_bigendian says
+      }
     }
-  }
+  });
   return image;
 }
 

@@ -3,6 +3,7 @@
 #include <algorithm>
 #include <cstdint>
 
+#include "lvdot/core/depth_pixels.hpp"
 #include "lvdot/core/voxel_filter.hpp"
 #include "lvdot/core/voxel_hash.hpp"
 #include "lvdot/depth/depth_image.hpp"
@@ -14,9 +15,10 @@ namespace {
 // Valid sampled pixels as world points inside the height band, appended to `out` (cleared
 // first). A pixel's world point is z · (a_u·R₀ + b_v·R₁ + R₂) + t with R's columns R_k:
 // the row's part is shared, so each pixel costs a few multiply-adds and no allocation.
-void backProjectBand(const cv::Mat& depth, const PinholeCamera& cam, const Pose& world_from_cam,
+void backProjectBand(DepthView view, const PinholeCamera& cam, const Pose& world_from_cam,
                      const DepthDetectorConfig& c, Cloud& out) {
   out.clear();
+  const cv::Mat& depth = view.image;
   const int step = std::max(1, c.stride);
   const int u0 = std::max(0, c.margin), u1 = depth.cols - std::max(0, c.margin);
   const int v0 = u0, v1 = depth.rows - std::max(0, c.margin);
@@ -29,16 +31,18 @@ void backProjectBand(const cv::Mat& depth, const PinholeCamera& cam, const Pose&
   column_dirs.clear();
   for (int u = u0; u < u1; u += step)
     column_dirs.push_back(static_cast<float>((u - cam.cx) / cam.fx) * r.col(0));
-  for (int v = v0; v < v1; v += step) {
-    const float* row = depth.ptr<float>(v);
-    const Eigen::Vector3f base = static_cast<float>((v - cam.cy) / cam.fy) * r.col(1) + r.col(2);
-    for (int u = u0, k = 0; u < u1; u += step, ++k) {
-      const float z = row[u];
-      if (!(z >= zmin && z <= zmax)) continue;  // also drops NaN
-      const Eigen::Vector3f p = z * (column_dirs[k] + base) + t;
-      if (p.z() > ground && p.z() < roof) out.push_back(p);
+  visitDepthRows(view, [&](const auto& rows) {
+    for (int v = v0; v < v1; v += step) {
+      const auto row = rows[v];
+      const Eigen::Vector3f base = static_cast<float>((v - cam.cy) / cam.fy) * r.col(1) + r.col(2);
+      for (int u = u0, k = 0; u < u1; u += step, ++k) {
+        const float z = row[u];
+        if (!(z >= zmin && z <= zmax)) continue;  // also drops NaN
+        const Eigen::Vector3f p = z * (column_dirs[k] + base) + t;
+        if (p.z() > ground && p.z() < roof) out.push_back(p);
+      }
     }
-  }
+  });
 }
 
 // Centroids of the voxels holding at least `min_count` points, in first-seen order (the
@@ -91,7 +95,7 @@ Cloud DepthDbscanDetector::filter(const DepthFrame& frame, const PinholeCamera& 
   if (frame.depth.empty()) return {};
   checkIntrinsics(frame, camera);
   thread_local Cloud band;  // ~30,000 points a frame: reused, never reallocated
-  backProjectBand(frame.depth, camera, world_from_camera, config_, band);
+  backProjectBand(frame, camera, world_from_camera, config_, band);
   Cloud voxels = occupiedVoxels(band, config_.voxel_size, config_.voxel_min_points);
   const auto cap = static_cast<std::size_t>(std::max(config_.max_points, 0));
   if (cap == 0 || voxels.size() <= cap) return voxels;

@@ -115,7 +115,12 @@ void checkIntrinsics(const DepthFrame& frame, const PinholeCamera& camera) {
     throw DepthFormatError("depth image is " + sizeText(frame.depth.cols, frame.depth.rows) +
                            " but the depth camera intrinsics are for " +
                            sizeText(camera.width, camera.height));
-  if (frame.depth.type() != CV_32FC1) throw DepthFormatError("depth frame is not CV_32FC1 metres");
+  const bool units = frame.depth.type() == CV_16UC1 &&
+                     std::isfinite(frame.metres_per_unit * 65535.0f) &&
+                     frame.metres_per_unit > 0.0f;
+  if (frame.depth.type() != CV_32FC1 && !units)
+    throw DepthFormatError(
+        "depth frame is neither CV_32FC1 metres nor CV_16UC1 units of a positive scale");
 }
 
 }  // namespace lvdot

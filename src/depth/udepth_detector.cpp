@@ -78,7 +78,7 @@ Box2 pixelBox(const Cloud& points, const PinholeCamera& camera, const Pose& came
 }
 
 bool frameUsable(const cv::Mat& depth, const PinholeCamera& camera, const UDepthBins& bins) {
-  return camera.valid() && bins.valid() && depth.type() == CV_32FC1 && depth.cols == camera.width &&
+  return camera.valid() && bins.valid() && isDepthImage(depth) && depth.cols == camera.width &&
          depth.rows == camera.height;
 }
 
@@ -92,7 +92,7 @@ UDepthResult UDepthDetector::detect(const DepthFrame& frame, const PinholeCamera
   if (!frameUsable(depth, camera, bins)) return out;
 
   thread_local cv::Mat counts, smoothed;  // scratch kept between frames (page faults)
-  buildUDepthMap(depth, config_, counts, smoothed);
+  buildUDepthMap(frame, config_, counts, smoothed);
   const std::vector<float> thresholds = obstacleThresholds(config_, camera);
   out.regions = groupRegions(smoothed, thresholds, config_.min_line_columns);
   for (UDepthRegion& region : out.regions) tightenDepthSpan(region, counts, thresholds);
@@ -118,10 +118,10 @@ UDepthResult UDepthDetector::detect(const DepthFrame& frame, const PinholeCamera
     if ((u1 - u0 + 1) * gate.near / camera.fx > max_extent) continue;
     if (region.binCount() * bins.width() > max_extent) continue;
 
-    const auto image_box = searchHeight(depth, u0, u1, gate, config_);
+    const auto image_box = searchHeight(frame, u0, u1, gate, config_);
     if (!image_box) continue;
     double top = 0.0;
-    regionCloud(depth, camera, world_from_camera, *image_box, gate, config_, cloud, &top);
+    regionCloud(frame, camera, world_from_camera, *image_box, gate, config_, cloud, &top);
     if (cloud.empty() || top >= top_limit) continue;  // floor only, or reaches the roof
 
     std::vector<Detection> found =

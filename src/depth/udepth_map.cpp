@@ -3,6 +3,8 @@
 #include <algorithm>
 #include <opencv2/imgproc.hpp>
 
+#include "lvdot/core/depth_pixels.hpp"
+
 namespace lvdot {
 
 namespace {
@@ -17,33 +19,36 @@ UDepthBins binsOf(const UDepthConfig& config) {
   return {config.min_depth, config.max_depth, config.depth_bins};
 }
 
-void buildUDepthMap(const cv::Mat& depth, const UDepthConfig& config, cv::Mat& counts,
+void buildUDepthMap(DepthView view, const UDepthConfig& config, cv::Mat& counts,
                     cv::Mat& smoothed) {
+  const cv::Mat& depth = view.image;
   const UDepthBins bins = binsOf(config);
   const int column_bin = std::max(1, config.column_bin);
   const int row_stride = std::max(1, config.row_stride);
   const int columns = (depth.cols + column_bin - 1) / column_bin;
   counts.create(std::max(bins.bins, 1), std::max(columns, 1), CV_32FC1);
   counts.setTo(0.0f);
-  if (bins.valid() && depth.type() == CV_32FC1) {
+  if (bins.valid() && isDepthImage(depth)) {
     const float lo = static_cast<float>(bins.min_depth), hi = static_cast<float>(bins.max_depth);
     const float scale = static_cast<float>(bins.bins / (bins.max_depth - bins.min_depth));
     const int last = bins.bins - 1;
     float* cells = counts.ptr<float>(0);
     const std::size_t bin_step = counts.step1();
-    for (int v = 0; v < depth.rows; v += row_stride) {
-      const float* row = depth.ptr<float>(v);
-      for (int u0 = 0; u0 < depth.cols; u0 += column_bin) {
-        float* column = cells + u0 / column_bin;  // one division per column group
-        const int u1 = std::min(u0 + column_bin, depth.cols);
-        for (int u = u0; u < u1; ++u) {
-          const float z = row[u];
-          if (!(z >= lo && z < hi)) continue;  // also drops NaN and holes (0)
-          const int b = std::min(static_cast<int>((z - lo) * scale), last);
-          column[static_cast<std::size_t>(b) * bin_step] += 1.0f;
+    visitDepthRows(view, [&](const auto& rows) {
+      for (int v = 0; v < depth.rows; v += row_stride) {
+        const auto row = rows[v];
+        for (int u0 = 0; u0 < depth.cols; u0 += column_bin) {
+          float* column = cells + u0 / column_bin;  // one division per column group
+          const int u1 = std::min(u0 + column_bin, depth.cols);
+          for (int u = u0; u < u1; ++u) {
+            const float z = row[u];
+            if (!(z >= lo && z < hi)) continue;  // also drops NaN and holes (0)
+            const int b = std::min(static_cast<int>((z - lo) * scale), last);
+            column[static_cast<std::size_t>(b) * bin_step] += 1.0f;
+          }
         }
       }
-    }
+    });
   }
   const cv::Size kernel(oddAtLeastOne(config.blur_columns), oddAtLeastOne(config.blur_bins));
   cv::GaussianBlur(counts, smoothed, kernel, std::max(config.blur_sigma_columns, 0.0),

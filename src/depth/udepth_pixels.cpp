@@ -27,9 +27,10 @@ struct OpenRun {
 
 }  // namespace
 
-std::optional<Box2> searchHeight(const cv::Mat& depth, int u0, int u1, const DepthGate& gate,
+std::optional<Box2> searchHeight(DepthView view, int u0, int u1, const DepthGate& gate,
                                  const UDepthConfig& config) {
-  if (depth.empty() || depth.type() != CV_32FC1) return std::nullopt;
+  const cv::Mat& depth = view.image;
+  if (depth.empty() || !isDepthImage(depth)) return std::nullopt;
   u0 = std::max(u0, 0);
   u1 = std::min(u1, depth.cols - 1);
   if (u1 < u0) return std::nullopt;
@@ -42,16 +43,18 @@ std::optional<Box2> searchHeight(const cv::Mat& depth, int u0, int u1, const Dep
   open.assign(static_cast<std::size_t>(columns), OpenRun{});
   runs.clear();
   // Row-major over the clipped columns: each row is read as one contiguous slice.
-  for (int v = 0; v < depth.rows; ++v) {
-    const float* row = depth.ptr<float>(v);
-    for (int c = 0; c < columns; ++c) {
-      if (!gate.contains(row[u0 + c * step])) continue;
-      OpenRun& r = open[c];
-      if (r.start >= 0 && v - r.last - 1 > max_gap) r.close(c, min_rows, runs);
-      if (r.start < 0) r.start = v;
-      r.last = v;
+  visitDepthRows(view, [&](const auto& rows) {
+    for (int v = 0; v < depth.rows; ++v) {
+      const auto row = rows[v];
+      for (int c = 0; c < columns; ++c) {
+        if (!gate.contains(row[u0 + c * step])) continue;
+        OpenRun& r = open[c];
+        if (r.start >= 0 && v - r.last - 1 > max_gap) r.close(c, min_rows, runs);
+        if (r.start < 0) r.start = v;
+        r.last = v;
+      }
     }
-  }
+  });
   for (int c = 0; c < columns; ++c) open[c].close(c, min_rows, runs);
   if (runs.empty()) return std::nullopt;
   // The obstacle is where it is seen longest; other columns count with their longest run
@@ -81,16 +84,17 @@ std::optional<Box2> searchHeight(const cv::Mat& depth, int u0, int u1, const Dep
   return Box2{double(left), double(top), double(right + 1), double(bottom + 1)};
 }
 
-void regionCloud(const cv::Mat& depth, const PinholeCamera& camera, const Pose& world_from_camera,
+void regionCloud(DepthView view, const PinholeCamera& camera, const Pose& world_from_camera,
                  const Box2& box, const DepthGate& gate, const UDepthConfig& config, Cloud& out,
                  double* top) {
   out.clear();
+  const cv::Mat& depth = view.image;
   double highest = -std::numeric_limits<double>::infinity();
   const int u0 = std::max(0, static_cast<int>(box.x1));
   const int v0 = std::max(0, static_cast<int>(box.y1));
   const int u1 = std::min(depth.cols, static_cast<int>(box.x2));  // exclusive
   const int v1 = std::min(depth.rows, static_cast<int>(box.y2));
-  if (depth.type() == CV_32FC1 && camera.valid() && u1 > u0 && v1 > v0) {
+  if (isDepthImage(depth) && camera.valid() && u1 > u0 && v1 > v0) {
     const double area = double(u1 - u0) * double(v1 - v0);
     const int step =
         std::max(1, static_cast<int>(std::ceil(std::sqrt(area / std::max(config.max_points, 1)))));
@@ -101,17 +105,19 @@ void regionCloud(const cv::Mat& depth, const PinholeCamera& camera, const Pose& 
     const float cx = static_cast<float>(camera.cx), cy = static_cast<float>(camera.cy);
     const float ground = static_cast<float>(config.ground_height);
     const float roof = static_cast<float>(config.roof_height);
-    for (int v = v0; v < v1; v += step) {
-      const float* row = depth.ptr<float>(v);
-      const float y = (static_cast<float>(v) - cy) * ify;
-      for (int u = u0; u < u1; u += step) {
-        const float z = row[u];
-        if (!gate.contains(z)) continue;
-        const Point p = r * Point((static_cast<float>(u) - cx) * ifx * z, y * z, z) + t;
-        highest = std::max(highest, static_cast<double>(p.z()));
-        if (p.z() > ground && p.z() < roof) out.push_back(p);
+    visitDepthRows(view, [&](const auto& rows) {
+      for (int v = v0; v < v1; v += step) {
+        const auto row = rows[v];
+        const float y = (static_cast<float>(v) - cy) * ify;
+        for (int u = u0; u < u1; u += step) {
+          const float z = row[u];
+          if (!gate.contains(z)) continue;
+          const Point p = r * Point((static_cast<float>(u) - cx) * ifx * z, y * z, z) + t;
+          highest = std::max(highest, static_cast<double>(p.z()));
+          if (p.z() > ground && p.z() < roof) out.push_back(p);
+        }
       }
-    }
+    });
   }
   if (top) *top = highest;
 }

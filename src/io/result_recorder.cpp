@@ -2,6 +2,7 @@
 
 #include <opencv2/imgproc.hpp>
 
+#include "lvdot/core/depth_pixels.hpp"
 #include "lvdot/viz/box_projection.hpp"
 #include "lvdot/viz/video_frame.hpp"
 
@@ -52,9 +53,11 @@ class ResultRecorder : public ResultSink {
       picture.camera = config_.shots.camera;
       // Scaled first, drawn after: sharp lines, fewer pixels to colour. The buffers are kept
       // (the backend has written the picture when image() returns): no page faults each.
+      const bool depth = isDepthImage(shot.image);
       cv::resize(shot.image, small_, cv::Size(camera_.width, camera_.height), 0, 0,
-                 shot.image.type() == CV_32FC1 ? cv::INTER_NEAREST : cv::INTER_AREA);
-      cameraPicture(small_, config_.max_depth, picture_, scratch_);
+                 depth ? cv::INTER_NEAREST : cv::INTER_AREA);
+      if (depth) depthMetres({small_, shot.metres_per_unit}, metres_);  // after: fewer pixels
+      cameraPicture(depth ? metres_ : small_, config_.max_depth, picture_, scratch_);
       picture.image = picture_;
       if (shot.world_from_body)
         drawObstacles(picture.image, shot.obstacles.obstacles,
@@ -68,7 +71,7 @@ class ResultRecorder : public ResultSink {
   CameraShots shots_;
   PinholeCamera camera_;  // invalid: no pictures
   Pose body_from_camera_ = Pose::Identity();
-  cv::Mat small_, picture_, scratch_;
+  cv::Mat small_, metres_, picture_, scratch_;
 };
 
 }  // namespace

@@ -146,8 +146,8 @@ double Pipeline::estimateFloor(const SyncFrame& frame) {
   for (const Posed<DepthFrame>& posed : frame.depth) {
     const CameraRig& camera = rig_.cameras[static_cast<std::size_t>(posed.message.camera)];
     const Pose world_from_camera = posed.world_from_body * camera.body_from_depth;
-    appendDepthSamples(posed.message.depth, camera.depth, world_from_camera, 8,
-                       config_.depth.max_depth, floor_samples_);
+    appendDepthSamples(posed.message, camera.depth, world_from_camera, 8, config_.depth.max_depth,
+                       floor_samples_);
     top = std::max(top, world_from_camera.translation().z());
   }
   const Eigen::Vector3d at = frame.world_from_body.translation();

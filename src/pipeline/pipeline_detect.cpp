@@ -69,7 +69,8 @@ void Pipeline::detectDepth(const SyncFrame& frame, Detected& out, StageTimings& 
     const bool primary = depth.camera == 0;
     if (primary)
       last_.depth = DepthSnapshot{depth.stamp,           depth.depth,           world_from_camera,
-                                  std::move(det.dbscan), std::move(det.udepth), det.detections};
+                                  std::move(det.dbscan), std::move(det.udepth), det.detections,
+                                  depth.metres_per_unit};
     if (mode_ == Mode::kCamera && primary && depth.stamp == frame.stamp) {  // the tick itself
       out.primary = std::move(det.detections);
       out.depth_cloud = std::move(det.cloud);

@@ -39,6 +39,7 @@ void CameraShots::message(const SensorMessage& message, double progress) {
              depth && !config_.color && depth->camera == config_.camera) {
     shot.stamp = depth->stamp;
     shot.image = depth->depth;
+    shot.metres_per_unit = depth->metres_per_unit;
   } else {
     return;
   }

@@ -3,6 +3,8 @@
 #include <algorithm>
 #include <opencv2/imgproc.hpp>
 
+#include "lvdot/core/depth_pixels.hpp"
+
 namespace lvdot {
 
 namespace {
@@ -21,11 +23,12 @@ void legend(cv::Mat& image, const char* text, int row, const cv::Scalar& color) 
 
 cv::Mat renderDepthBoxes(const DepthSnapshot& s, const PinholeCamera& camera, double max_depth) {
   if (s.depth.empty()) return {};
+  const cv::Mat depth = depthMetres({s.depth, s.metres_per_unit});
   cv::Mat scaled;
-  s.depth.convertTo(scaled, CV_8U, 255.0 / std::max(max_depth, 0.1));
+  depth.convertTo(scaled, CV_8U, 255.0 / std::max(max_depth, 0.1));
   cv::Mat image;
   cv::applyColorMap(255 - scaled, image, cv::COLORMAP_JET);
-  image.setTo(cv::Scalar(0, 0, 0), s.depth == 0.0f);  // no return: black
+  image.setTo(cv::Scalar(0, 0, 0), depth == 0.0f);  // no return: black
   const Pose cam_from_world = s.world_from_camera.inverse();
   for (const Detection& d : s.dbscan)
     if (auto b = camera.projectBox(d.visible, cam_from_world)) drawBox(image, *b, {0, 230, 255}, 1);

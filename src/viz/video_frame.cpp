@@ -4,6 +4,7 @@
 #include <cmath>
 #include <opencv2/imgproc.hpp>
 
+#include "lvdot/core/depth_pixels.hpp"
 #include "lvdot/viz/bev.hpp"
 #include "lvdot/viz/box_projection.hpp"
 
@@ -67,10 +68,13 @@ void VideoRenderer::cameraPanel(const VideoScene& scene, cv::Mat panel) {
     return;
   }
   // Scaled first, drawn after: the lines stay sharp and cost the small image's pixels.
-  const bool depth = scene.image.type() == CV_32FC1;
+  const bool depth = isDepthImage(scene.image);
   cv::resize(scene.image, depth ? small_ : panel, panel.size(), 0, 0,
              depth ? cv::INTER_NEAREST : cv::INTER_AREA);
-  if (depth) cameraPicture(small_, config_.max_depth, panel, scratch_);
+  if (depth) {  // units to metres after the (nearest-pixel) resize: the small image's pixels
+    depthMetres({small_, scene.metres_per_unit}, small_metres_);
+    cameraPicture(small_metres_, config_.max_depth, panel, scratch_);
+  }
   if (!scene.have_pose) return;
   PinholeCamera camera =
       scaledCamera(scene.camera, static_cast<double>(panel.rows) / scene.camera.height);

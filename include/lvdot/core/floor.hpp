@@ -10,6 +10,7 @@
 
 #include "lvdot/core/camera.hpp"
 #include "lvdot/core/cloud.hpp"
+#include "lvdot/core/depth_pixels.hpp"
 #include "lvdot/core/pose.hpp"
 
 namespace lvdot {
@@ -70,12 +71,13 @@ class FloorEstimator {
 };
 
 // The fit's input from one sensor, appended to `out`: every `stride`-th return of a scan
-// (sensor frame) or every `stride`-th row and column of a depth image (metres, 0 or NaN:
+// (sensor frame) or every `stride`-th row and column of a depth image (CV_32FC1 metres or
+// CV_16UC1 units, depth_pixels.hpp; 0 or NaN:
 // no return; nearer than 0.3 m or beyond `max_depth` left out), moved to the world.
 void appendScanSamples(const Cloud& sensor_points, const Pose& world_from_sensor, int stride,
                        Cloud& out);
-void appendDepthSamples(const cv::Mat& depth, const PinholeCamera& camera,
-                        const Pose& world_from_camera, int stride, double max_depth, Cloud& out);
+void appendDepthSamples(DepthView depth, const PinholeCamera& camera, const Pose& world_from_camera,
+                        int stride, double max_depth, Cloud& out);
 
 // "auto" or "fixed" (pipeline.floor); false for anything else.
 bool validFloorMode(const std::string& mode);

@@ -22,11 +22,14 @@ struct LidarScan {
   std::vector<double> times;
 };
 
-// One depth image: CV_32FC1 metres along the optical axis, 0 where there is no return.
+// One depth image along the optical axis, 0 where there is no return: CV_32FC1 metres, or
+// CV_16UC1 units of `metres_per_unit` metres (a 16UC1 image as it came, see
+// lvdot/core/depth_pixels.hpp: a pixel's metres are static_cast<float>(units) * scale).
 struct DepthFrame {
   double stamp = 0.0;
   cv::Mat depth;
-  int camera = 0;  // index of the camera in the rig's camera list
+  int camera = 0;                // index of the camera in the rig's camera list
+  float metres_per_unit = 0.0f;  // CV_16UC1's scale; 0 (unused) for CV_32FC1
 };
 
 // One color image: CV_8UC3 in BGR order (OpenCV's), full resolution of the color camera.

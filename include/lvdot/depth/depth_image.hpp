@@ -33,8 +33,9 @@ DepthFrame decodeDepth(const std::string& encoding, int width, int height, std::
                        const std::uint8_t* data, std::size_t size, bool big_endian, double stamp,
                        double depth_scale = kDefaultDepthScale, cv::Mat into = {});
 
-// Throws DepthFormatError when the frame is not CV_32FC1 or its size differs from the
-// camera's (the message gives both sizes), or when the camera is not valid.
+// Throws DepthFormatError when the frame is neither CV_32FC1 nor CV_16UC1 with a positive
+// scale, or its size differs from the camera's (the message gives both sizes), or when the
+// camera is not valid.
 void checkIntrinsics(const DepthFrame& frame, const PinholeCamera& camera);
 
 }  // namespace lvdot

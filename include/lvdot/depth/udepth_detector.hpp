@@ -32,7 +32,7 @@ class UDepthDetector {
       : config_(config), box_config_(box_config) {}
 
   // `world_from_camera` is the depth camera's (optical frame) pose at the frame's stamp.
-  // A frame that is not CV_32FC1 of the camera's size, or an invalid camera, gives an
+  // A frame that is not CV_32FC1 or CV_16UC1 of the camera's size, or an invalid camera, gives an
   // empty result.
   UDepthResult detect(const DepthFrame& frame, const PinholeCamera& camera,
                       const Pose& world_from_camera) const;

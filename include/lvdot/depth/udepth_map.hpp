@@ -6,6 +6,7 @@
 #include <vector>
 
 #include "lvdot/core/camera.hpp"
+#include "lvdot/core/depth_pixels.hpp"
 #include "lvdot/depth/udepth_config.hpp"
 
 namespace lvdot {
@@ -26,8 +27,9 @@ UDepthBins binsOf(const UDepthConfig& config);
 // Fills `counts` (CV_32FC1, bins × ceil(width / column_bin)) with the number of sampled
 // pixels per (depth bin, column group) and `smoothed` with its Gaussian blur. Depths
 // outside [min_depth, max_depth), NaN and infinities are not counted. `depth` must be
-// CV_32FC1. The matrices keep their memory when they already have the right size.
-void buildUDepthMap(const cv::Mat& depth, const UDepthConfig& config, cv::Mat& counts,
+// CV_32FC1 metres or CV_16UC1 units (nothing counted otherwise). The matrices keep their
+// memory when they already have the right size.
+void buildUDepthMap(DepthView depth, const UDepthConfig& config, cv::Mat& counts,
                     cv::Mat& smoothed);
 
 // Per depth bin, the smoothed count from which a cell is an obstacle cell (see

@@ -8,6 +8,7 @@
 #include "lvdot/core/box.hpp"
 #include "lvdot/core/camera.hpp"
 #include "lvdot/core/cloud.hpp"
+#include "lvdot/core/depth_pixels.hpp"
 #include "lvdot/core/pose.hpp"
 #include "lvdot/depth/udepth_config.hpp"
 
@@ -19,19 +20,21 @@ struct DepthGate {
   bool contains(float z) const { return z >= near && z <= far; }  // false for NaN
 };
 
+// Both read a CV_32FC1 (metres) or CV_16UC1 (units) image; another type has no pixels.
+
 // Image box (pixel edges: x2, y2 one past the last pixel) of the obstacle in image columns
 // u0..u1 (inclusive, clipped to the image), by depth continuity: vertical runs of gated
 // pixels (bridging up to max_gap_rows others) of at least min_run_rows rows; the longest
 // run is where the obstacle is seen, and each sampled column adds its longest run that
 // overlaps that one. None when no column has a run.
-std::optional<Box2> searchHeight(const cv::Mat& depth, int u0, int u1, const DepthGate& gate,
+std::optional<Box2> searchHeight(DepthView depth, int u0, int u1, const DepthGate& gate,
                                  const UDepthConfig& config);
 
 // World points of the gated pixels inside `box`, on a grid of at most about max_points
 // cells, keeping those strictly between ground_height and roof_height. `*top` receives
 // the highest world z of all gated pixels sampled (band or not): structure reaches the
 // roof. `out` is cleared first.
-void regionCloud(const cv::Mat& depth, const PinholeCamera& camera, const Pose& world_from_camera,
+void regionCloud(DepthView depth, const PinholeCamera& camera, const Pose& world_from_camera,
                  const Box2& box, const DepthGate& gate, const UDepthConfig& config, Cloud& out,
                  double* top);
 

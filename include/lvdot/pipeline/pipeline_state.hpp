@@ -27,11 +27,12 @@ struct PipelineCounters {
 // The last processed depth frame's intermediate results, for debug pictures.
 struct DepthSnapshot {
   double stamp = 0.0;
-  cv::Mat depth;  // the image (CV_32FC1 metres)
+  cv::Mat depth;  // the image (CV_32FC1 metres or CV_16UC1 units, as DepthFrame)
   Pose world_from_camera = Pose::Identity();
   std::vector<Detection> dbscan;    // the DBSCAN detector's boxes
   UDepthResult udepth;              // the U-depth detector's boxes, regions and map
   std::vector<Detection> ensemble;  // what the ensemble kept
+  float metres_per_unit = 0.0f;     // CV_16UC1's scale (DepthFrame::metres_per_unit)
 };
 
 // The last fusion tick (LiDAR scan or, in camera mode, depth frame).

@@ -16,8 +16,9 @@ namespace lvdot {
 
 struct CameraShot {
   double stamp = 0.0;
-  cv::Mat image;          // CV_8UC3 color or CV_32FC1 depth; empty when the stream has no images
-  double progress = 0.0;  // of the input, when the image was read
+  cv::Mat image;  // CV_8UC3 color or depth (DepthFrame's); empty when the stream has no images
+  float metres_per_unit = 0.0f;         // a CV_16UC1 depth image's scale (DepthFrame's)
+  double progress = 0.0;                // of the input, when the image was read
   std::optional<Pose> world_from_body;  // none: no pose within max_pose_gap
   ObstacleFrame obstacles;              // empty before the first output frame
   std::shared_ptr<const Cloud> cloud;   // that frame's world cloud (may be null)

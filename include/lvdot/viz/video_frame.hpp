@@ -27,8 +27,9 @@ cv::Mat cameraPicture(const cv::Mat& image, double max_depth);
 void cameraPicture(const cv::Mat& image, double max_depth, cv::Mat& picture, cv::Mat& scratch);
 
 struct VideoScene {
-  cv::Mat image;         // the camera's color (CV_8UC3) or depth (CV_32FC1); may be empty
-  PinholeCamera camera;  // its intrinsics (their size sets the left panel's)
+  cv::Mat image;  // the camera's color (CV_8UC3) or depth (CV_32FC1 or CV_16UC1); may be empty
+  float metres_per_unit = 0.0f;  // a CV_16UC1 depth image's scale (DepthFrame's)
+  PinholeCamera camera;          // its intrinsics (their size sets the left panel's)
   Pose world_from_camera = Pose::Identity();
   bool have_pose = false;   // false: the picture without boxes (no body pose at its stamp)
   ObstacleFrame obstacles;  // the tracks at (or last before) the image's stamp
@@ -55,7 +56,7 @@ class VideoRenderer {
   void bevPanel(const VideoScene& scene, cv::Mat panel);
 
   VideoConfig config_;
-  cv::Mat frame_, small_, scratch_, bev_;
+  cv::Mat frame_, small_, small_metres_, scratch_, bev_;
 };
 
 // One frame, its own copy.

@@ -37,7 +37,8 @@ ColorImage toColorImage(const ImageView& image, const std::string& topic);
 ColorImage toColorImage(const msg::Image& image, const std::string& topic);
 
 // 16UC1 millimetres, rounded; no return (0, NaN, negative) and depths beyond 65.535 m
-// become 0. Throws ConversionError unless the frame is CV_32FC1.
+// become 0 (a CV_16UC1 frame's units through their metres). Throws ConversionError
+// unless the frame is CV_32FC1, or CV_16UC1 with a positive metres_per_unit.
 msg::Image toDepthImage(const DepthFrame& frame, const std::string& frame_id);
 
 // bgr8, unpadded. Throws ConversionError unless the image is CV_8UC3.
