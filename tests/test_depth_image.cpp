@@ -1,11 +1,13 @@
-// Depth image decoding: 16UC1 millimetres and 32FC1 metres, row padding, byte order,
-// invalid depths, and the errors for malformed data.
+// Depth image decoding: 16UC1 millimetres (kept as units in host order) and 32FC1 metres,
+// row padding, byte order, invalid depths, and the errors for malformed data.
 #include <gtest/gtest.h>
 
 #include <cstring>
 #include <limits>
+#include <opencv2/core.hpp>
 #include <vector>
 
+#include "lvdot/core/depth_pixels.hpp"
 #include "lvdot/depth/depth_image.hpp"
 
 using namespace lvdot;
@@ -50,23 +52,61 @@ TEST(DepthImage, Decodes16UC1MillimetresWithRowPadding) {
   const auto data = rows(kMillimetres, 2, false);
   ASSERT_EQ(data.size(), 16u);
   const DepthFrame f = decodeDepth("16UC1", 3, 2, 8, data.data(), data.size(), false, 12.5);
-  ASSERT_EQ(f.depth.type(), CV_32FC1);
+  ASSERT_EQ(f.depth.type(), CV_16UC1);  // host order: the units as they came
   ASSERT_EQ(f.depth.cols, 3);
   ASSERT_EQ(f.depth.rows, 2);
   EXPECT_EQ(f.stamp, 12.5);
-  EXPECT_FLOAT_EQ(f.depth.at<float>(0, 0), 1.0f);
-  EXPECT_EQ(f.depth.at<float>(0, 1), 0.0f);
-  EXPECT_FLOAT_EQ(f.depth.at<float>(0, 2), 2.5f);
-  EXPECT_FLOAT_EQ(f.depth.at<float>(1, 0), 65.535f);
-  EXPECT_FLOAT_EQ(f.depth.at<float>(1, 1), 0.001f);
-  EXPECT_FLOAT_EQ(f.depth.at<float>(1, 2), 0.5f);
+  EXPECT_EQ(f.metres_per_unit, 0.001f);
+  for (int v = 0; v < 2; ++v)
+    for (int u = 0; u < 3; ++u) EXPECT_EQ(f.depth.at<std::uint16_t>(v, u), kMillimetres[v][u]);
+  const cv::Mat m = depthMetres(f);
+  ASSERT_EQ(m.type(), CV_32FC1);
+  EXPECT_FLOAT_EQ(m.at<float>(0, 0), 1.0f);
+  EXPECT_EQ(m.at<float>(0, 1), 0.0f);
+  EXPECT_FLOAT_EQ(m.at<float>(0, 2), 2.5f);
+  EXPECT_FLOAT_EQ(m.at<float>(1, 0), 65.535f);
+  EXPECT_FLOAT_EQ(m.at<float>(1, 1), 0.001f);
+  EXPECT_FLOAT_EQ(m.at<float>(1, 2), 0.5f);
+}
+
+// What stays 16-bit and what becomes floats, as decodedDepthType says beforehand, and a
+// caller's buffer of that type is decoded into.
+TEST(DepthImage, Host16UC1StaysUnitsTheRestBecomesMetres) {
+  const auto little = rows(kMillimetres, 0, false);
+  const auto big = rows(kMillimetres, 0, true);
+  const auto metres = rows<float>({{1.5f, 4.0f, 0.5f}, {1.0f, 2.0f, 3.0f}}, 0, false);
+  struct Case {
+    const char* encoding;
+    const std::vector<std::uint8_t>* data;
+    bool big_endian;
+    double scale;
+    int type;
+  };
+  for (const Case& c : {Case{"16UC1", &little, false, 0.001, CV_16UC1},
+                        Case{"16UC1", &little, false, 1e-4, CV_16UC1},
+                        Case{"16UC1", &big, true, 0.001, CV_32FC1},      // byte-swapped
+                        Case{"16UC1", &little, false, 1e36, CV_32FC1},   // overflows float
+                        Case{"16UC1", &little, false, 1e-60, CV_32FC1},  // 0 as a float
+                        Case{"32FC1", &metres, false, 0.001, CV_32FC1}}) {
+    const std::size_t step = c.data->size() / 2;
+    const DepthFrame f = decodeDepth(c.encoding, 3, 2, step, c.data->data(), c.data->size(),
+                                     c.big_endian, 0, c.scale);
+    EXPECT_EQ(f.depth.type(), c.type) << c.encoding << " " << c.scale;
+    EXPECT_EQ(decodedDepthType(c.encoding, c.big_endian, c.scale), c.type) << c.scale;
+    EXPECT_EQ(f.metres_per_unit, c.type == CV_16UC1 ? static_cast<float>(c.scale) : 0.0f);
+    cv::Mat into(2, 3, c.type);
+    const DepthFrame g = decodeDepth(c.encoding, 3, 2, step, c.data->data(), c.data->size(),
+                                     c.big_endian, 0, c.scale, into);
+    EXPECT_EQ(g.depth.data, into.data) << c.encoding << " " << c.scale;
+    EXPECT_EQ(cv::norm(depthMetres(f), depthMetres(g), cv::NORM_INF), 0.0);
+  }
 }
 
 TEST(DepthImage, DepthScaleIsConfigurable) {
   const auto data = rows(kMillimetres, 0, false);
   const DepthFrame f = decodeDepth("16UC1", 3, 2, 6, data.data(), data.size(), false, 0, 1e-4);
-  EXPECT_FLOAT_EQ(f.depth.at<float>(0, 0), 0.1f);
-  EXPECT_FLOAT_EQ(f.depth.at<float>(0, 2), 0.25f);
+  EXPECT_FLOAT_EQ(depthMetres(f).at<float>(0, 0), 0.1f);
+  EXPECT_FLOAT_EQ(depthMetres(f).at<float>(0, 2), 0.25f);
   EXPECT_NE(errorOf([&] { decodeDepth("16UC1", 3, 2, 6, data.data(), data.size(), false, 0, 0); }),
             "");
 }
@@ -79,7 +119,7 @@ TEST(DepthImage, BigEndianDataIsByteSwapped) {
   EXPECT_FLOAT_EQ(a.depth.at<float>(0, 2), 2.5f);
   EXPECT_FLOAT_EQ(a.depth.at<float>(1, 2), 0.5f);
   const DepthFrame wrong = decodeDepth("16UC1", 3, 2, 8, big16.data(), big16.size(), false, 0);
-  EXPECT_FLOAT_EQ(wrong.depth.at<float>(0, 0), 59.395f);
+  EXPECT_FLOAT_EQ(depthMetres(wrong).at<float>(0, 0), 59.395f);
 
   const auto big32 = rows<float>({{1.5f, 4.0f}}, 0, true);
   const DepthFrame b = decodeDepth("32FC1", 2, 1, 8, big32.data(), big32.size(), true, 0);
@@ -140,11 +180,15 @@ TEST(DepthImage, IntrinsicsMismatchIsRejectedWithBothSizes) {
   f.depth = cv::Mat(480, 640, CV_32FC1, cv::Scalar(1.0));
   EXPECT_EQ(errorOf([&] { checkIntrinsics(f, cam); }), "");
   f.depth = cv::Mat(480, 640, CV_16UC1, cv::Scalar(1000));
+  EXPECT_NE(errorOf([&] { checkIntrinsics(f, cam); }), "");  // units of no scale
+  f.metres_per_unit = 0.001f;
+  EXPECT_EQ(errorOf([&] { checkIntrinsics(f, cam); }), "");
+  f.depth = cv::Mat(480, 640, CV_8UC1, cv::Scalar(1));
   EXPECT_NE(errorOf([&] { checkIntrinsics(f, cam); }), "");
   EXPECT_NE(errorOf([&] { checkIntrinsics(f, PinholeCamera{}); }), "");
 }
 
-// The fast path (host order 16UC1) and the general one agree value for value, with the
+// The units kept (host order 16UC1) and the general decoding agree value for value, with the
 // data at an odd address and an odd step (a row in a bag has no alignment), and a scale
 // whose product overflows float goes the checked way: no return, not infinity.
 TEST(DepthImage, HostOrder16UC1MatchesTheSwappedDecodingAtOddAddresses) {
@@ -154,10 +198,13 @@ TEST(DepthImage, HostOrder16UC1MatchesTheSwappedDecodingAtOddAddresses) {
   std::memcpy(odd.data() + 1, little.data(), little.size());
   const DepthFrame fast = decodeDepth("16UC1", 3, 2, 7, odd.data() + 1, little.size(), false, 0);
   const DepthFrame slow = decodeDepth("16UC1", 3, 2, 7, big.data(), big.size(), true, 0);
+  ASSERT_EQ(fast.depth.type(), CV_16UC1);
+  ASSERT_EQ(slow.depth.type(), CV_32FC1);
+  const cv::Mat m = depthMetres(fast);
   for (int v = 0; v < 2; ++v)
     for (int u = 0; u < 3; ++u)
-      EXPECT_EQ(fast.depth.at<float>(v, u), slow.depth.at<float>(v, u)) << v << "," << u;
-  EXPECT_FLOAT_EQ(fast.depth.at<float>(1, 0), 65.535f);
+      EXPECT_EQ(m.at<float>(v, u), slow.depth.at<float>(v, u)) << v << "," << u;
+  EXPECT_FLOAT_EQ(m.at<float>(1, 0), 65.535f);
   const DepthFrame huge =
       decodeDepth("16UC1", 3, 2, 7, little.data(), little.size(), false, 0, 1e36);
   EXPECT_EQ(huge.depth.at<float>(0, 0), 0.0f);  // 1000 * 1e36 m: beyond float, no return

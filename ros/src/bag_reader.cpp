@@ -78,8 +78,10 @@ SensorMessage BagReader::Impl::convert(Stream stream, const detail::RawMessage& 
     case Role::kDepth: {
       check(sameDefinition<msg::Image>(raw));
       const ImageView image = imageOf(raw);
-      DepthFrame frame = toDepthFrame(image, topic, options.depth_scale,
-                                      depth_buffers.take(image.height, image.width, image.size));
+      const int type = decodedDepthType(image.encoding, image.big_endian, options.depth_scale);
+      DepthFrame frame =
+          toDepthFrame(image, topic, options.depth_scale,
+                       depth_buffers.take(image.height, image.width, image.size, type));
       frame.camera = stream.camera;
       return frame;
     }

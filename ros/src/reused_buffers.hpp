@@ -11,21 +11,22 @@
 
 namespace lvdot::ros1::detail {
 
-// CV_32FC1 images for depth frames. A frame holds its image while the pipeline has it;
-// the pool's own reference is then the only one left.
+// CV_16UC1 or CV_32FC1 images for depth frames (of decodedDepthType). A frame holds its
+// image while the pipeline has it; the pool's own reference is then the only one left.
 class DepthBuffers {
  public:
-  // A rows × cols CV_32FC1 image nobody else holds (a new one when none is free), for
+  // A rows × cols image of `type` nobody else holds (a new one when none is free), for
   // an image of `bytes` bytes of data. None (an empty cv::Mat) for a size the data cannot
-  // fill at 2 bytes a pixel, or an empty size: a damaged header's size is refused by the decoder,
-  // not allocated first.
-  cv::Mat take(std::uint32_t rows, std::uint32_t cols, std::size_t bytes) {
+  // fill at 2 bytes a pixel, or an empty size: a damaged header's size is refused by the
+  // decoder, not allocated first.
+  cv::Mat take(std::uint32_t rows, std::uint32_t cols, std::size_t bytes, int type) {
     if (rows == 0 || cols == 0 || std::uint64_t{rows} * cols > bytes / 2) return {};
     const int r = static_cast<int>(rows), c = static_cast<int>(cols);
     for (const cv::Mat& m : pool_)
       // An atomic read: the last other holder may have let go on another thread.
-      if (m.rows == r && m.cols == c && CV_XADD(&m.u->refcount, 0) == 1) return m;
-    cv::Mat m(r, c, CV_32FC1);
+      if (m.rows == r && m.cols == c && m.type() == type && CV_XADD(&m.u->refcount, 0) == 1)
+        return m;
+    cv::Mat m(r, c, type);
     if (pool_.size() < kMost) pool_.push_back(m);
     return m;
   }

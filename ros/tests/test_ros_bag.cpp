@@ -6,6 +6,7 @@
 #include <map>
 #include <opencv2/core.hpp>
 
+#include "lvdot/core/depth_pixels.hpp"
 #include "ros_fixtures.hpp"
 
 using namespace lvdot;
@@ -81,7 +82,9 @@ TEST(RosBag, SimulatedRunRoundTrip) {
     if (const auto* d = std::get_if<DepthFrame>(&*m)) {
       const cv::Mat& want = expected.depth.at(d->stamp);
       ASSERT_EQ(d->depth.size(), want.size());
-      EXPECT_LE(cv::norm(d->depth, want, cv::NORM_INF), 0.0005 + 1e-6);  // mm rounding
+      EXPECT_EQ(d->depth.type(), CV_16UC1);  // the bag's millimetres, kept as they are
+      EXPECT_EQ(d->metres_per_unit, 0.001f);
+      EXPECT_LE(cv::norm(depthMetres(*d), want, cv::NORM_INF), 0.0005 + 1e-6);  // mm rounding
       ++depth_checked;
     }
   }

@@ -16,6 +16,7 @@
 #include <sstream>
 
 #include "compressed_fixtures.hpp"
+#include "lvdot/core/depth_pixels.hpp"
 #include "lvdot/io/tracks_jsonl.hpp"
 #include "lvdot/pipeline/pipeline.hpp"
 #include "lvdot_ros/compressed_image.hpp"
@@ -113,14 +114,16 @@ TEST(CompressedDepth, Depth16uc1IsBitExactInMillimetres) {
     variant.format = format;
     const DepthFrame got = toDepthFrame(variant, kDepthTopic);
     EXPECT_EQ(got.stamp, frame.stamp) << format;
-    ASSERT_EQ(got.depth.type(), CV_32FC1) << format;
+    ASSERT_EQ(got.depth.type(), CV_16UC1) << format;  // the PNG's units, kept
+    ASSERT_EQ(want.depth.type(), CV_16UC1) << format;
+    EXPECT_EQ(got.metres_per_unit, want.metres_per_unit) << format;
     ASSERT_EQ(got.depth.size(), want.depth.size()) << format;
-    EXPECT_EQ(std::memcmp(got.depth.data, want.depth.data, want.depth.total() * 4), 0) << format;
+    EXPECT_EQ(std::memcmp(got.depth.data, want.depth.data, want.depth.total() * 2), 0) << format;
   }
-  EXPECT_EQ(toDepthFrame(m, kDepthTopic).depth.at<float>(0, 1), 0.0f);  // NaN: no return
+  EXPECT_EQ(depthMetres(toDepthFrame(m, kDepthTopic)).at<float>(0, 1), 0.0f);  // NaN: no return
   // Units of depth_scale: the same PNG read as tenths of millimetres.
   const DepthFrame tenths = toDepthFrame(m, kDepthTopic, 0.0001);
-  EXPECT_FLOAT_EQ(tenths.depth.at<float>(0, 2), want.depth.at<float>(0, 2) / 10.0f);
+  EXPECT_FLOAT_EQ(depthMetres(tenths).at<float>(0, 2), depthMetres(want).at<float>(0, 2) / 10.0f);
 }
 
 TEST(CompressedDepth, InverseDepth32fc1WithinItsQuantisation) {

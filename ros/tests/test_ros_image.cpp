@@ -9,6 +9,7 @@
 #include <opencv2/core.hpp>
 
 #include "image_wire.hpp"
+#include "lvdot/core/depth_pixels.hpp"
 #include "lvdot_ros/image.hpp"
 
 using namespace lvdot;
@@ -59,9 +60,22 @@ TEST(RosImage, Depth16uc1RoundTripInMillimetres) {
   EXPECT_EQ(mm[5], 0);  // beyond 65.535 m
   const DepthFrame back = toDepthFrame(m, "/camera/depth/image_rect_raw");
   EXPECT_EQ(back.stamp, frame.stamp);
-  EXPECT_FLOAT_EQ(back.depth.at<float>(0, 0), 1.234f);
-  EXPECT_FLOAT_EQ(back.depth.at<float>(0, 1), 1.235f);
-  EXPECT_EQ(back.depth.at<float>(1, 0), 0.0f);
+  ASSERT_EQ(back.depth.type(), CV_16UC1);  // host order: kept as millimetres
+  const cv::Mat metres = depthMetres(back);
+  EXPECT_FLOAT_EQ(metres.at<float>(0, 0), 1.234f);
+  EXPECT_FLOAT_EQ(metres.at<float>(0, 1), 1.235f);
+  EXPECT_EQ(metres.at<float>(1, 0), 0.0f);
+  // Written again, the 16-bit frame gives the same message as its float metres do.
+  DepthFrame floats = back;
+  floats.depth = metres;
+  floats.metres_per_unit = 0.0f;
+  const msg::Image again = toDepthImage(back, "camera_depth_optical_frame");
+  EXPECT_EQ(again.data, m.data);
+  EXPECT_EQ(toDepthImage(floats, "camera_depth_optical_frame").data, m.data);
+  DepthFrame tenths = back;  // units of another scale: their metres, in millimetres
+  tenths.metres_per_unit = 0.0001f;
+  std::memcpy(mm, toDepthImage(tenths, "f").data.data(), sizeof mm);
+  EXPECT_EQ(mm[0], 123);
 }
 
 TEST(RosImage, Depth32fc1WithPaddedRows) {
@@ -135,6 +149,9 @@ TEST(RosImage, ColorRoundTripAndWrongTypesToWrite) {
   DepthFrame d;
   d.stamp = 1.0;
   d.depth = cv::Mat(2, 2, CV_16UC1);
+  EXPECT_THROW(toDepthImage(d, "d"), ConversionError);  // units of no scale
+  d.depth = cv::Mat(2, 2, CV_8UC1);
+  d.metres_per_unit = 0.001f;
   EXPECT_THROW(toDepthImage(d, "d"), ConversionError);
   c.image = cv::Mat(2, 2, CV_8UC1);
   EXPECT_THROW(toColorMessage(c, "c"), ConversionError);

@@ -10,6 +10,7 @@
 #include <opencv2/core.hpp>
 
 #include "camera_expect.hpp"
+#include "lvdot/core/depth_pixels.hpp"
 #include "lvdot/pipeline/pipeline.hpp"
 #include "ros_fixtures.hpp"
 
@@ -187,7 +188,7 @@ TEST(RosMultiCamera, EachCameraRoundTripsOnItsOwnTopicsAndFrames) {
     ASSERT_EQ(d->depth.rows, k.height) << d->camera;
     EXPECT_EQ(d->stamp, expected.stampOf(sim::Simulator::kDepth, index));
     const cv::Mat want_depth = expected.depthFrame(index, d->camera).frame.depth;
-    EXPECT_EQ(cv::norm(d->depth, want_depth, cv::NORM_INF), 0.0)  // both whole millimetres
+    EXPECT_EQ(cv::norm(depthMetres(*d), want_depth, cv::NORM_INF), 0.0)  // both whole mm
         << "camera " << d->camera << " frame " << index;
   }
   EXPECT_EQ(stamps[0].size(), 30u);

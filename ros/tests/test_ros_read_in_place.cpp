@@ -97,22 +97,34 @@ TEST(RosReadInPlace, ShortCloudNamesTheTopic) {
 
 TEST(RosReadInPlace, DepthBufferIsReusedOnlyOnceReleased) {
   detail::DepthBuffers buffers;
-  cv::Mat a = buffers.take(4, 6, 48);
+  cv::Mat a = buffers.take(4, 6, 48, CV_32FC1);
   ASSERT_EQ(a.rows, 4);
   ASSERT_EQ(a.cols, 6);
   ASSERT_EQ(a.type(), CV_32FC1);
-  cv::Mat b = buffers.take(4, 6, 48);
+  cv::Mat b = buffers.take(4, 6, 48, CV_32FC1);
   EXPECT_NE(a.data, b.data);  // `a` is held
   const std::uint8_t* was = a.data;
   a.release();
-  EXPECT_EQ(buffers.take(4, 6, 48).data, was);  // free again
-  EXPECT_NE(buffers.take(3, 6, 36).data, was);  // another size: a new one
-  EXPECT_TRUE(buffers.take(4, 6, 47).empty());  // more pixels than the data has
-  EXPECT_TRUE(buffers.take(0, 6, 48).empty());
-  EXPECT_TRUE(buffers.take(0xffffffffu, 0xffffffffu, 100).empty());
+  EXPECT_EQ(buffers.take(4, 6, 48, CV_32FC1).data, was);  // free again
+  EXPECT_NE(buffers.take(3, 6, 36, CV_32FC1).data, was);  // another size: a new one
+  EXPECT_TRUE(buffers.take(4, 6, 47, CV_32FC1).empty());  // more pixels than the data has
+  EXPECT_TRUE(buffers.take(0, 6, 48, CV_32FC1).empty());
+  EXPECT_TRUE(buffers.take(0xffffffffu, 0xffffffffu, 100, CV_32FC1).empty());
   cv::Mat shared = b;  // a second holder of `b`
   b.release();
-  EXPECT_NE(buffers.take(4, 6, 48).data, shared.data);
+  EXPECT_NE(buffers.take(4, 6, 48, CV_32FC1).data, shared.data);
+}
+
+TEST(RosReadInPlace, DepthBuffersKeepEachTypeApart) {
+  detail::DepthBuffers buffers;
+  cv::Mat units = buffers.take(4, 6, 48, CV_16UC1);
+  ASSERT_EQ(units.type(), CV_16UC1);
+  const std::uint8_t* was = units.data;
+  units.release();
+  const cv::Mat metres = buffers.take(4, 6, 48, CV_32FC1);  // another type: a new one
+  EXPECT_EQ(metres.type(), CV_32FC1);
+  EXPECT_NE(metres.data, was);
+  EXPECT_EQ(buffers.take(4, 6, 48, CV_16UC1).data, was);
 }
 
 TEST(RosReadInPlace, ChunkBufferIsReusedOnlyOnceReleased) {

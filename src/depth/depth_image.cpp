@@ -55,23 +55,24 @@ float cleanMetres(float z) {
   return std::isfinite(z) && z > 0.0f ? z : 0.0f;
 }
 
-// The common case (a D435i's 16UC1 in host order) in a loop the compiler vectorizes:
-// memcpy reads each pixel where it lies (a row in a bag need not be 2-byte aligned) as an
-// unaligned load, with no copy of the row first, and a unit count times a positive scale
-// that cannot overflow needs no check (0 stays 0, "no return").
-void decodeNative16(const std::uint8_t* data, std::size_t step, double depth_scale,
-                    cv::Mat& depth) {
+// The common case (a D435i's 16UC1 in host order) is kept as its units: one row copy
+// (memcpy: a row in a bag need not be 2-byte aligned). Its metres are computed where they
+// are read (depth_pixels.hpp), as this decoder computed them before: units times a positive
+// scale that cannot overflow, 0 staying 0 ("no return").
+void copyNative16(const std::uint8_t* data, std::size_t step, cv::Mat& depth) {
+  const auto bytes = static_cast<std::size_t>(depth.cols) * 2;
+  for (int v = 0; v < depth.rows; ++v)
+    std::memcpy(depth.ptr(v), data + static_cast<std::size_t>(v) * step, bytes);
+}
+
+// A scale that is 0 as a float (a tiny one) gives 0 m everywhere: decoded to floats, as before.
+bool keptAsUnits(std::size_t bpp, bool swap, double depth_scale) {
   const auto scale = static_cast<float>(depth_scale);
-  const auto cols = static_cast<std::size_t>(depth.cols);
-  for (int v = 0; v < depth.rows; ++v) {
-    const std::uint8_t* in = data + static_cast<std::size_t>(v) * step;
-    float* out = depth.ptr<float>(v);
-    for (std::size_t u = 0; u < cols; ++u) {
-      std::uint16_t units;
-      std::memcpy(&units, in + 2 * u, sizeof units);
-      out[u] = static_cast<float>(units) * scale;
-    }
-  }
+  return bpp == 2 && !swap && scale > 0.0f && std::isfinite(scale * 65535.0f);
+}
+
+bool swapped(bool big_endian) {
+  return big_endian != (std::endian::native == std::endian::big);
 }
 
 }  // namespace
@@ -84,16 +85,18 @@ DepthFrame decodeDepth(const std::string& encoding, int width, int height, std::
   if (bpp == 2 && !(depth_scale > 0.0 && std::isfinite(depth_scale)))
     throw DepthFormatError("depth image: depth scale " + std::to_string(depth_scale) +
                            " m per unit is not positive");
-  const bool swap = big_endian != (std::endian::native == std::endian::big);
+  const bool swap = swapped(big_endian);
   DepthFrame frame;
   frame.stamp = stamp;
   frame.depth = std::move(into);
-  frame.depth.create(height, width, CV_32FC1);  // kept when it has that size and type
   const auto scale = static_cast<float>(depth_scale);
-  if (bpp == 2 && !swap && std::isfinite(scale * 65535.0f)) {
-    decodeNative16(data, step, depth_scale, frame.depth);
+  if (keptAsUnits(bpp, swap, depth_scale)) {
+    frame.depth.create(height, width, CV_16UC1);  // kept when it has that size and type
+    frame.metres_per_unit = scale;
+    copyNative16(data, step, frame.depth);
     return frame;
   }
+  frame.depth.create(height, width, CV_32FC1);
   for (int v = 0; v < height; ++v) {
     const std::uint8_t* in = data + static_cast<std::size_t>(v) * step;
     float* out = frame.depth.ptr<float>(v);
@@ -105,6 +108,11 @@ DepthFrame decodeDepth(const std::string& encoding, int width, int height, std::
     }
   }
   return frame;
+}
+
+int decodedDepthType(const std::string& encoding, bool big_endian, double depth_scale) {
+  return encoding == "16UC1" && keptAsUnits(2, swapped(big_endian), depth_scale) ? CV_16UC1
+                                                                                 : CV_32FC1;
 }
 
 void checkIntrinsics(const DepthFrame& frame, const PinholeCamera& camera) {
