@@ -19,6 +19,9 @@ find_package(Eigen3 3.3 REQUIRED NO_MODULE)
 find_package(yaml-cpp REQUIRED)
 find_package(nlohmann_json 3 REQUIRED)
 find_package(OpenCV 4 REQUIRED COMPONENTS core imgproc imgcodecs dnn videoio)
+# imgcodecs and videoio stay out of the core library: lvdot/media/codecs.hpp.
+set(LVDOT_OPENCV_CORE_LIBS opencv_core opencv_imgproc opencv_dnn)
+set(LVDOT_OPENCV_MEDIA_LIBS opencv_core opencv_imgcodecs opencv_videoio)
 find_package(CLI11 REQUIRED)
 
 # Warnings and sanitizers apply to our targets only.
@@ -35,12 +38,32 @@ endif()
 
 # The core library: one concept per file under src/, public headers under include/lvdot/.
 file(GLOB_RECURSE LVDOT_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/src/*.cpp)
+set(LVDOT_MEDIA_SOURCE ${CMAKE_CURRENT_SOURCE_DIR}/src/media/opencv_codecs.cpp)
+list(REMOVE_ITEM LVDOT_SOURCES ${LVDOT_MEDIA_SOURCE})
 add_library(lvdot STATIC ${LVDOT_SOURCES})
 target_include_directories(lvdot PUBLIC $<BUILD_INTERFACE:${CMAKE_CURRENT_SOURCE_DIR}/include>)
 target_link_libraries(lvdot
-  PUBLIC Eigen3::Eigen ${OpenCV_LIBS}
+  PUBLIC Eigen3::Eigen ${LVDOT_OPENCV_CORE_LIBS} ${CMAKE_DL_LIBS}
   PRIVATE lvdot_options yaml-cpp nlohmann_json::nlohmann_json)
 target_include_directories(lvdot SYSTEM PUBLIC ${OpenCV_INCLUDE_DIRS})
+# Where the installed plugin sits, relative to the prefix (lvdot/media/codecs.hpp).
+set(LVDOT_MEDIA_INSTALL_DIR lib/lvdot)
+target_compile_definitions(lvdot PRIVATE LVDOT_MEDIA_INSTALL_DIR="${LVDOT_MEDIA_INSTALL_DIR}")
+
+# OpenCV's imgcodecs and videoio behind lvdot/media/codecs.hpp, twice: built in for the
+# programs that link lvdot_media_codecs, and as the plugin the `lvdot` executable loads on
+# its first picture, compressed image or video (beside it in the build tree).
+add_library(lvdot_media_codecs OBJECT ${LVDOT_MEDIA_SOURCE})
+set_target_properties(lvdot_media_codecs PROPERTIES POSITION_INDEPENDENT_CODE ON)
+target_link_libraries(lvdot_media_codecs PUBLIC lvdot ${LVDOT_OPENCV_MEDIA_LIBS}
+                                         PRIVATE lvdot_options)
+add_library(lvdot_media_plugin MODULE ${LVDOT_MEDIA_SOURCE})
+set_target_properties(lvdot_media_plugin PROPERTIES OUTPUT_NAME lvdot_media
+                      LIBRARY_OUTPUT_DIRECTORY ${CMAKE_BINARY_DIR})
+target_include_directories(lvdot_media_plugin PRIVATE ${CMAKE_CURRENT_SOURCE_DIR}/include)
+target_include_directories(lvdot_media_plugin SYSTEM PRIVATE ${OpenCV_INCLUDE_DIRS})
+target_link_libraries(lvdot_media_plugin PRIVATE ${LVDOT_OPENCV_MEDIA_LIBS} lvdot_options)
+install(TARGETS lvdot_media_plugin LIBRARY DESTINATION ${LVDOT_MEDIA_INSTALL_DIR})
 
 # The command line shell.
 file(GLOB LVDOT_APP_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/apps/*.cpp)
@@ -58,6 +81,7 @@ add_executable(lvdot_cli ${LVDOT_APP_SOURCES})
 set_target_properties(lvdot_cli PROPERTIES OUTPUT_NAME lvdot)
 target_link_libraries(lvdot_cli PRIVATE lvdot lvdot_run lvdot_options CLI11::CLI11
                                         nlohmann_json::nlohmann_json)
+add_dependencies(lvdot_cli lvdot_media_plugin)
 
 # The YOLO model ships in models/ and is looked up beside the executable (yolo_detector.hpp):
 # <exe dir>/models in the build tree (a link to the source's), <prefix>/share/lvdot/models
@@ -73,21 +97,25 @@ if(LVDOT_BUILD_TESTS)
   find_package(GTest REQUIRED)
   file(GLOB LVDOT_TEST_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/tests/*.cpp)
   add_executable(lvdot_tests ${LVDOT_TEST_SOURCES})
-  target_link_libraries(lvdot_tests PRIVATE lvdot lvdot_options GTest::gtest GTest::gtest_main
-                                            nlohmann_json::nlohmann_json)
+  target_link_libraries(lvdot_tests PRIVATE lvdot lvdot_media_codecs lvdot_options GTest::gtest
+                                            GTest::gtest_main nlohmann_json::nlohmann_json)
   target_compile_definitions(lvdot_tests PRIVATE
     LVDOT_CLI_PATH="$<TARGET_FILE:lvdot_cli>"
     LVDOT_SOURCE_DIR="${CMAKE_CURRENT_SOURCE_DIR}")
   add_dependencies(lvdot_tests lvdot_cli)
   include(GoogleTest)
   gtest_discover_tests(lvdot_tests DISCOVERY_TIMEOUT 60)
+  # `cmake --install` into a fresh prefix, and the installed lvdot run from there.
+  add_test(NAME installed_tree
+           COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/scripts/check-install ${CMAKE_BINARY_DIR})
 endif()
 
 if(LVDOT_BUILD_BENCH)
   find_package(benchmark REQUIRED)
   file(GLOB LVDOT_BENCH_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/bench/*.cpp)
   add_executable(lvdot_bench ${LVDOT_BENCH_SOURCES})
-  target_link_libraries(lvdot_bench PRIVATE lvdot lvdot_options benchmark::benchmark)
+  target_link_libraries(lvdot_bench PRIVATE lvdot lvdot_media_codecs lvdot_options
+                                            benchmark::benchmark)
 endif()
 
 # The code follows .clang-format: checked as a test so CI catches drift.

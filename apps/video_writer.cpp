@@ -4,9 +4,9 @@
 #include <cmath>
 #include <cstdio>
 #include <filesystem>
-#include <opencv2/videoio.hpp>
 #include <stdexcept>
 
+#include "lvdot/media/codecs.hpp"
 #include "lvdot/viz/bev.hpp"
 
 namespace lvdot::cli {
@@ -14,7 +14,7 @@ namespace lvdot::cli {
 namespace {
 
 // MPEG-4 part 2: in Debian's ffmpeg, fast to encode, read by every player.
-const int kFourcc = cv::VideoWriter::fourcc('m', 'p', '4', 'v');
+constexpr int kFourcc = media::fourcc('m', 'p', '4', 'v');
 // Frames held back to measure the frame rate before the file is opened.
 constexpr std::size_t kRateFrames = 10;
 
@@ -31,7 +31,7 @@ class VideoSink : public ResultSink {
     size_ = videoFrameSize(options_.frame, camera_);
     // Opened once now, so a path that cannot be written stops the run before it starts.
     if (!open(15.0)) fail("cannot create it");
-    writer_.release();
+    writer_.reset();
   }
 
   bool takes(const SensorMessage& message) const override { return shots_.takes(message); }
@@ -46,7 +46,7 @@ class VideoSink : public ResultSink {
   void finish() override {
     write(shots_.flush());
     start();
-    writer_.release();
+    writer_.reset();
   }
 
  private:
@@ -56,11 +56,8 @@ class VideoSink : public ResultSink {
                              "or .mkv in a folder that exists)");
   }
   bool open(double fps) {
-    try {
-      return writer_.open(options_.path, cv::CAP_FFMPEG, kFourcc, fps, size_, true);
-    } catch (const cv::Exception&) {
-      return false;
-    }
+    writer_ = media::openVideo(options_.path, kFourcc, fps, size_);
+    return writer_ != nullptr;
   }
   // Opens the file at the rate of the frames held back, and writes them.
   void start() {
@@ -79,7 +76,7 @@ class VideoSink : public ResultSink {
     held_.clear();
   }
   void put(const cv::Mat& frame) {
-    writer_.write(frame);
+    writer_->write(frame);
     ++frames_;
   }
   void write(const std::vector<CameraShot>& shots) {
@@ -128,7 +125,7 @@ class VideoSink : public ResultSink {
   PinholeCamera camera_;  // invalid: no camera images
   Pose body_from_camera_ = Pose::Identity();
   cv::Size size_;
-  cv::VideoWriter writer_;
+  std::unique_ptr<media::VideoOutput> writer_;
   bool started_ = false;
   bool still_written_ = false;
   std::vector<double> stamps_;

@@ -25,7 +25,8 @@ if(LVDOT_LIBFUZZER OR LVDOT_BUILD_TESTS)
     add_executable(lvdot_fuzz_${target} ${CMAKE_CURRENT_SOURCE_DIR}/fuzz/fuzz_${target}.cpp)
     # The message targets use the bag layer's private parts (decode, the CDR reader).
     target_include_directories(lvdot_fuzz_${target} PRIVATE ${CMAKE_CURRENT_SOURCE_DIR}/ros/src)
-    target_link_libraries(lvdot_fuzz_${target} PRIVATE lvdot_ros lvdot lvdot_options)
+    target_link_libraries(lvdot_fuzz_${target} PRIVATE lvdot_ros lvdot lvdot_media_codecs
+                                                        lvdot_options)
     if(LVDOT_LIBFUZZER)
       target_compile_options(lvdot_fuzz_${target} PRIVATE -fsanitize=fuzzer,address,undefined)
       target_link_options(lvdot_fuzz_${target} PRIVATE -fsanitize=fuzzer,address,undefined)
@@ -46,7 +47,8 @@ if(LVDOT_LIBFUZZER OR LVDOT_BUILD_TESTS)
   endforeach()
   add_executable(lvdot_fuzz_seed_messages ${CMAKE_CURRENT_SOURCE_DIR}/fuzz/seed_messages.cpp)
   target_include_directories(lvdot_fuzz_seed_messages PRIVATE ${CMAKE_CURRENT_SOURCE_DIR}/ros/src)
-  target_link_libraries(lvdot_fuzz_seed_messages PRIVATE lvdot_ros lvdot lvdot_options)
+  target_link_libraries(lvdot_fuzz_seed_messages PRIVATE lvdot_ros lvdot lvdot_media_codecs
+                                                         lvdot_options)
 endif()
 
 # A few seeded corruptions of each input run through `lvdot` (scripts/corrupt-inputs; CI's

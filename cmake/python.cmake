@@ -30,7 +30,7 @@ set_target_properties(lvdot_python PROPERTIES OUTPUT_NAME _lvdot LIBRARY_OUTPUT_
                                                                  ${LVDOT_PY_DIR})
 # The config visitor walks the one table of keys (src/io/config_fields.hpp).
 target_include_directories(lvdot_python PRIVATE ${CMAKE_CURRENT_SOURCE_DIR}/src/io)
-target_link_libraries(lvdot_python PRIVATE lvdot lvdot_run lvdot_options yaml-cpp
+target_link_libraries(lvdot_python PRIVATE lvdot lvdot_run lvdot_media_codecs lvdot_options yaml-cpp
                                            nlohmann_json::nlohmann_json)
 
 # The pure-Python parts beside the extension, copied when they change.

@@ -55,7 +55,8 @@ if(LVDOT_BUILD_BENCH)
                                  ${CMAKE_CURRENT_SOURCE_DIR}/ros/bench/bench_mcap_read.cpp)
   # It writes compressed ROS1 bags with rosbag directly.
   target_include_directories(lvdot_ros_bench SYSTEM PRIVATE ${LVDOT_ROS_BAG_INCLUDES})
-  target_link_libraries(lvdot_ros_bench PRIVATE lvdot_ros lvdot_options benchmark::benchmark
+  target_link_libraries(lvdot_ros_bench PRIVATE lvdot_ros lvdot_media_codecs lvdot_options
+                                                benchmark::benchmark
                                                 ${LVDOT_ROSBAG_STORAGE})
 endif()
 
@@ -66,7 +67,8 @@ if(LVDOT_BUILD_TESTS)
   target_include_directories(lvdot_ros_tests SYSTEM PRIVATE ${LVDOT_ROS_BAG_INCLUDES})
   # White-box tests of the bag parser's parts (chunk merging, memory bound).
   target_include_directories(lvdot_ros_tests PRIVATE ${CMAKE_CURRENT_SOURCE_DIR}/ros/src)
-  target_link_libraries(lvdot_ros_tests PRIVATE lvdot_ros lvdot_options ${LVDOT_ROSBAG_STORAGE}
+  target_link_libraries(lvdot_ros_tests PRIVATE lvdot_ros lvdot_media_codecs lvdot_options
+                                                ${LVDOT_ROSBAG_STORAGE}
                                                 PkgConfig::LVDOT_ROS2_LIBS GTest::gtest
                                                 GTest::gtest_main)
   # Some tests run `lvdot run` on bags they write, as a user does.

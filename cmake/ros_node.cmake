@@ -78,13 +78,14 @@ target_link_libraries(lvdot_node_core PUBLIC lvdot_ros_results PkgConfig::LVDOT_
                                       PRIVATE lvdot_options)
 
 add_executable(lvdot_node ${CMAKE_CURRENT_SOURCE_DIR}/ros/node/lvdot_node.cpp)
-target_link_libraries(lvdot_node PRIVATE lvdot_node_core lvdot_options)
+target_link_libraries(lvdot_node PRIVATE lvdot_node_core lvdot_media_codecs lvdot_options)
 
 if(LVDOT_BUILD_TESTS)
   file(GLOB LVDOT_NODE_TEST_SOURCES CONFIGURE_DEPENDS
        ${CMAKE_CURRENT_SOURCE_DIR}/ros/node_tests/*.cpp)
   add_executable(lvdot_node_tests ${LVDOT_NODE_TEST_SOURCES})
-  target_link_libraries(lvdot_node_tests PRIVATE lvdot_node_core lvdot_options GTest::gtest
+  target_link_libraries(lvdot_node_tests PRIVATE lvdot_node_core lvdot_media_codecs lvdot_options
+                                                 GTest::gtest
                                                  GTest::gtest_main ${LVDOT_ROSBAG_STORAGE}
                                                  nlohmann_json::nlohmann_json)
   # test_record_bag.cpp runs `lvdot run --record` and reads the bag back with rosbag.
@@ -96,7 +97,7 @@ if(LVDOT_BUILD_TESTS)
   gtest_discover_tests(lvdot_node_tests DISCOVERY_TIMEOUT 60)
 
   add_executable(lvdot_listen ${CMAKE_CURRENT_SOURCE_DIR}/ros/tests_integration/lvdot_listen.cpp)
-  target_link_libraries(lvdot_listen PRIVATE lvdot_node_core lvdot_options)
+  target_link_libraries(lvdot_listen PRIVATE lvdot_node_core lvdot_media_codecs lvdot_options)
 
   # A simulated bag played through roscore into lvdot_node, scored against `lvdot run`.
   add_test(NAME ros_integration

@@ -14,8 +14,10 @@ struct Result {
   std::string output;
 };
 
-inline Result run(const std::string& args) {
-  const std::string cmd = std::string(LVDOT_CLI_PATH) + " " + args + " 2>&1";
+// `env`: assignments put before the command ("NAME=value ...").
+inline Result run(const std::string& args, const std::string& env = "") {
+  const std::string cmd =
+      (env.empty() ? "" : env + " ") + std::string(LVDOT_CLI_PATH) + " " + args + " 2>&1";
   std::unique_ptr<FILE, int (*)(FILE*)> pipe(popen(cmd.c_str(), "r"), pclose);
   std::string out;
   std::array<char, 4096> buf{};

@@ -8,6 +8,7 @@
 #include "bag_setup.hpp"
 #include "cdr.hpp"
 #include "image_wire.hpp"
+#include "lvdot/media/codecs.hpp"
 #include "lvdot_ros/compressed_image.hpp"
 #include "lvdot_ros/image.hpp"
 #include "lvdot_ros/livox.hpp"
@@ -159,6 +160,8 @@ void BagReader::Impl::accept(const detail::RawMessage& raw) {
     invalid(e.what());
     error = source->where(raw) + ": " + raw.connection->topic + ": " + e.what();
     ended = true;
+  } catch (const media::PluginError&) {
+    throw;                             // the codecs are not installed: no message could be decoded
   } catch (const std::exception& e) {  // ConversionError, a short buffer, bad_alloc
     invalid(e.what());
   }

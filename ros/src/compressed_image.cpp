@@ -4,11 +4,12 @@
 #include <climits>
 #include <cmath>
 #include <cstring>
-#include <opencv2/imgcodecs.hpp>
+#include <opencv2/imgcodecs.hpp>  // the IMREAD_ and IMWRITE_ flags
 #include <opencv2/imgproc.hpp>
 #include <optional>
 #include <vector>
 
+#include "lvdot/media/codecs.hpp"
 #include "lvdot_ros/image.hpp"
 
 namespace lvdot::ros1 {
@@ -117,8 +118,7 @@ cv::Mat decode(const std::uint8_t* p, std::size_t n, int flags, const Declared& 
   if (n > static_cast<std::size_t>(INT_MAX)) fail(topic, d.codec + " too large to decode");
   cv::Mat out;
   try {
-    const cv::Mat buffer(1, static_cast<int>(n), CV_8UC1, const_cast<std::uint8_t*>(p));
-    out = cv::imdecode(buffer, flags);
+    out = media::decodeImage(p, n, flags);
   } catch (const cv::Exception& e) {
     fail(topic, d.codec + " does not decode: " + e.what());
   }
@@ -190,7 +190,7 @@ std::vector<std::uint8_t> encode(const char* ext, const cv::Mat& image,
   std::vector<std::uint8_t> out;
   bool ok = false;
   try {
-    ok = cv::imencode(ext, image, out, params);
+    ok = media::encodeImage(ext, image, out, params);
   } catch (const cv::Exception& e) {
     throw ConversionError(std::string("cannot encode the image as ") + ext + ": " + e.what());
   }

@@ -153,12 +153,6 @@ bool finiteRow(const float* row, int n) {
 
 }  // namespace
 
-std::string executablePath() {
-  std::error_code ec;
-  const fs::path exe = fs::read_symlink("/proc/self/exe", ec);
-  return ec ? "" : exe.string();
-}
-
 std::vector<std::string> modelDirCandidates(const YoloConfig& config, const std::string& exe) {
   if (!config.model_dir.empty()) return {config.model_dir};
   const char* env = std::getenv("LVDOT_MODEL_DIR");

@@ -2,9 +2,12 @@
 
 #include <algorithm>
 #include <cmath>
-#include <opencv2/imgcodecs.hpp>
+#include <filesystem>
+#include <fstream>
 #include <opencv2/imgproc.hpp>
 #include <stdexcept>
+
+#include "lvdot/media/codecs.hpp"
 
 namespace lvdot {
 
@@ -98,11 +101,21 @@ void writeBev(const std::string& path, const BevScene& scene) {
 }
 
 void writeImage(const std::string& path, const cv::Mat& image) {
-  bool ok = !image.empty();
+  // cv::imwrite's choice of format by the extension, through the media codecs.
+  const std::string ext = std::filesystem::path(path).extension().string();
+  std::vector<std::uint8_t> bytes;
+  bool ok = !image.empty() && !ext.empty();
   try {
-    ok = ok && cv::imwrite(path, image);
+    ok = ok && media::encodeImage(ext, image, bytes);
   } catch (const cv::Exception&) {
     ok = false;
+  }
+  if (ok) {
+    std::ofstream out(path, std::ios::binary);
+    out.write(reinterpret_cast<const char*>(bytes.data()),
+              static_cast<std::streamsize>(bytes.size()));
+    out.close();
+    ok = !out.fail();
   }
   if (!ok) throw std::runtime_error(path + ": cannot write the picture");
 }

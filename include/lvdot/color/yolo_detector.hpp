@@ -10,14 +10,12 @@
 
 #include "lvdot/color/detector_2d.hpp"
 #include "lvdot/color/yolo_config.hpp"
+#include "lvdot/core/executable.hpp"
 
 namespace lvdot {
 
 // The default model's folder name, under a models/ folder.
 inline constexpr const char* kModelFolder = "yolo-fastest-1.1";
-
-// The running program's path (/proc/self/exe, symlinks resolved); "" where unknown.
-std::string executablePath();
 
 // The folders searched for the model, in order: the configured model_dir if non-empty;
 // else $LVDOT_MODEL_DIR if set and non-empty; else, beside the executable `exe`,
