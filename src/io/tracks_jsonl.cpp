@@ -5,6 +5,8 @@
 #include <nlohmann/json.hpp>
 #include <stdexcept>
 
+#include "json_line.hpp"
+
 namespace lvdot {
 
 using nlohmann::json;
@@ -243,6 +245,25 @@ std::vector<T> readJsonLines(const std::string& path, ReadReport* report, Parse 
   return out;
 }
 
+// obstacleJson's value, key by key in its sorted order.
+void writeObstacle(JsonLine& line, const Obstacle& o) {
+  line.open('{').key("acceleration").numbers(o.acceleration).key("age").integer(o.age);
+  line.key("center").numbers(o.box.center).key("dynamic").boolean(o.dynamic);
+  line.key("id").integer(o.id).key("person").boolean(o.person);
+  if (!o.prediction.empty()) {
+    line.key("prediction").open('[');
+    for (const PathPoint& point : o.prediction) {
+      const PathPoint p = writtenPathPoint(point);
+      line.open('{').key("center").numbers(p.center).key("cov").open('[');
+      line.open('[').number(p.cov(0, 0)).number(p.cov(0, 1)).close(']');
+      line.open('[').number(p.cov(1, 0)).number(p.cov(1, 1)).close(']');
+      line.close(']').key("t").number(p.t).close('}');
+    }
+    line.close(']');
+  }
+  line.key("size").numbers(o.box.size).key("velocity").numbers(o.velocity).close('}');
+}
+
 }  // namespace
 
 PathPoint writtenPathPoint(const PathPoint& point) {
@@ -264,7 +285,13 @@ json toJson(const ObstacleFrame& frame) {
 }
 
 std::string toJsonLine(const ObstacleFrame& frame) {
-  return toJson(frame).dump(-1, ' ', false, json::error_handler_t::replace);
+  std::string out;
+  out.reserve(256 + 1024 * frame.obstacles.size());
+  JsonLine line(out);
+  line.open('{').key("frame_id").string(frame.frame_id).key("obstacles").open('[');
+  for (const Obstacle& o : frame.obstacles) writeObstacle(line, o);
+  line.close(']').key("stamp").number(frame.stamp).close('}');
+  return out;
 }
 
 std::string toDet3dLine(const DetectionFrame& frame, const std::string& frame_id) {
