@@ -30,7 +30,7 @@ set_target_properties(lvdot_python PROPERTIES OUTPUT_NAME _lvdot LIBRARY_OUTPUT_
                                                                  ${LVDOT_PY_DIR})
 # The config visitor walks the one table of keys (src/io/config_fields.hpp).
 target_include_directories(lvdot_python PRIVATE ${CMAKE_CURRENT_SOURCE_DIR}/src/io)
-target_link_libraries(lvdot_python PRIVATE lvdot lvdot_run lvdot_media_codecs lvdot_options yaml-cpp
+target_link_libraries(lvdot_python PRIVATE lvdot lvdot_run lvdot_options yaml-cpp
                                            nlohmann_json::nlohmann_json)
 
 # The pure-Python parts beside the extension, copied when they change.
@@ -46,6 +46,12 @@ foreach(file ${LVDOT_PY_FILES})
 endforeach()
 add_custom_target(lvdot_python_files ALL DEPENDS ${LVDOT_PY_COPIES})
 add_dependencies(lvdot_python lvdot_python_files)
+# The codec plugin beside the module, which loads it on its first picture or compressed
+# image (lvdot/media/codecs.hpp): `import lvdot` does not load OpenCV's imgcodecs.
+add_dependencies(lvdot_python lvdot_media_plugin)
+add_custom_command(TARGET lvdot_python POST_BUILD
+                   COMMAND ${CMAKE_COMMAND} -E create_symlink $<TARGET_FILE:lvdot_media_plugin>
+                           ${LVDOT_PY_DIR}/$<TARGET_FILE_NAME:lvdot_media_plugin> VERBATIM)
 # The YOLO model beside the package in the build tree (installed: share/lvdot/models).
 file(MAKE_DIRECTORY ${LVDOT_PY_DIR})
 file(CREATE_LINK ${CMAKE_CURRENT_SOURCE_DIR}/models ${LVDOT_PY_DIR}/models SYMBOLIC)
@@ -54,6 +60,7 @@ file(CREATE_LINK ${CMAKE_CURRENT_SOURCE_DIR}/models ${LVDOT_PY_DIR}/models SYMBO
 set(LVDOT_PYTHON_INSTALL_DIR lib/python3/dist-packages CACHE STRING
     "Where `cmake --install` puts the Python package lvdot (relative to the prefix)")
 install(TARGETS lvdot_python LIBRARY DESTINATION ${LVDOT_PYTHON_INSTALL_DIR}/lvdot)
+install(TARGETS lvdot_media_plugin LIBRARY DESTINATION ${LVDOT_PYTHON_INSTALL_DIR}/lvdot)
 install(FILES ${LVDOT_PY_FILES} DESTINATION ${LVDOT_PYTHON_INSTALL_DIR}/lvdot)
 
 if(LVDOT_BUILD_TESTS)

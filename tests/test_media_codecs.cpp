@@ -49,6 +49,11 @@ TEST(MediaPlugin, LookedForBesideTheExecutableThenInTheInstallTree) {
   ASSERT_EQ(c.size(), 2u);
   EXPECT_EQ(c[0], "/opt/x/bin/liblvdot_media.so");
   EXPECT_EQ(c[1], "/opt/x/lib/lvdot/liblvdot_media.so");
+  // The Python module: beside it first.
+  EXPECT_EQ(lvdot::media::pluginCandidates("/usr/bin/python3.11",
+                                           "/opt/x/lib/python3/dist-packages/lvdot/_lvdot.so")[0],
+            "/opt/x/lib/python3/dist-packages/lvdot/liblvdot_media.so");
+  EXPECT_EQ(lvdot::media::pluginCandidates("", ""), std::vector<std::string>{"liblvdot_media.so"});
   setenv("LVDOT_MEDIA_PLUGIN", "/elsewhere/p.so", 1);
   EXPECT_EQ(lvdot::media::pluginCandidates("/opt/x/bin/lvdot"),
             std::vector<std::string>{"/elsewhere/p.so"});

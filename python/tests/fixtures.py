@@ -33,12 +33,13 @@ def tmpdir(name):
     return path
 
 
-def sim(scenario="office", seed=1, duration=4, fmt="bag"):
-    """The folder of `lvdot sim` (scene.bag, det2d.jsonl, truth.json), made once per key."""
-    key = (scenario, seed, duration, fmt)
+def sim(scenario="office", seed=1, duration=4, fmt="bag", compressed=False):
+    """The folder of `lvdot sim` (scene.bag, det2d.jsonl, truth.json), made once per key;
+    `compressed`: images as image_transport's compressed and compressedDepth topics."""
+    key = (scenario, seed, duration, fmt, compressed)
     if key not in _SIMS:
-        out = os.path.join(_TMP, f"sim_{scenario}_{seed}_{duration}_{fmt}")
+        out = os.path.join(_TMP, f"sim_{scenario}_{seed}_{duration}_{fmt}_{int(compressed)}")
         run_cli("sim", "--scenario", scenario, "--seed", str(seed), "--duration", str(duration),
-                "--format", fmt, "--out", out)
+                "--format", fmt, "--out", out, *(["--compressed"] if compressed else []))
         _SIMS[key] = out
     return _SIMS[key]

@@ -2,6 +2,8 @@
 
 import json
 import os
+import subprocess
+import sys
 import unittest
 
 import lvdot
@@ -27,6 +29,21 @@ class RunBagTest(unittest.TestCase):
         self.assertGreater(len(expected), 30)
         self.assertTrue(any(o["dynamic"] for f in expected for o in f["obstacles"]))
         self.assertEqual(frames, expected)
+
+    def test_compressed_bag_equals_cli(self):
+        # compressed and compressedDepth images: the module loads its codec plugin for them
+        scene = sim(compressed=True)
+        bag, det2d = os.path.join(scene, "scene.bag"), os.path.join(scene, "det2d.jsonl")
+        _, expected = self.cli_tracks("--bag", bag, "--det2d", det2d)
+        self.assertGreater(len(expected), 30)
+        self.assertEqual(lvdot.run_bag(bag, det2d=det2d), expected)
+
+    def test_import_loads_no_image_codecs(self):
+        # A fresh interpreter: OpenCV's imgcodecs (and its ~140 libraries) come only with
+        # the first compressed image.
+        code = ("import lvdot, sys; "
+                "sys.exit(int('libopencv_imgcodecs' in open('/proc/self/maps').read()))")
+        self.assertEqual(subprocess.run([sys.executable, "-c", code]).returncode, 0)
 
     def test_lidar_mode_with_config_equals_cli(self):
         scene = sim(fmt="mcap")

@@ -20,9 +20,21 @@ constexpr const char* kEntryPoint = "lvdot_media_codecs_v1";
 
 using EntryPoint = const Codecs* (*)();
 
+// The shared object this code is linked into when it is not the executable (the Python
+// module): "" otherwise.
+std::string libraryPath() {
+  Dl_info info{};
+  if (dladdr(reinterpret_cast<void*>(&libraryPath), &info) == 0 || info.dli_fname == nullptr)
+    return "";
+  const fs::path object = info.dli_fname;
+  std::error_code ec;
+  if (!object.is_absolute() || fs::equivalent(object, executablePath(), ec)) return "";
+  return object.string();
+}
+
 const Codecs* loadPlugin() {
   std::string tried;
-  for (const std::string& path : pluginCandidates(executablePath())) {
+  for (const std::string& path : pluginCandidates(executablePath(), libraryPath())) {
     // RTLD_LOCAL: the plugin's hundreds of libraries stay out of the program's symbol lookup.
     void* handle = dlopen(path.c_str(), RTLD_NOW | RTLD_LOCAL);
     if (handle == nullptr) {
@@ -50,14 +62,22 @@ const Codecs* load() {
 
 }  // namespace
 
-std::vector<std::string> pluginCandidates(const std::string& exe) {
+std::vector<std::string> pluginCandidates(const std::string& exe, const std::string& library) {
   const char* env = std::getenv("LVDOT_MEDIA_PLUGIN");
   if (env != nullptr && *env != '\0') return {env};
-  if (exe.empty()) return {kPluginFile};  // the dynamic loader's own search path
+  std::vector<std::string> out;
+  // Beside the module that holds this code (the Python package), in the build tree and
+  // installed.
+  if (!library.empty())
+    out.push_back((fs::path(library).parent_path() / kPluginFile).lexically_normal().string());
   // Beside the executable in the build tree; <prefix>/lib/lvdot once installed.
-  const fs::path bin = fs::path(exe).parent_path();
-  return {(bin / kPluginFile).lexically_normal().string(),
-          (bin / ".." / LVDOT_MEDIA_INSTALL_DIR / kPluginFile).lexically_normal().string()};
+  if (!exe.empty()) {
+    const fs::path bin = fs::path(exe).parent_path();
+    out.push_back((bin / kPluginFile).lexically_normal().string());
+    out.push_back((bin / ".." / LVDOT_MEDIA_INSTALL_DIR / kPluginFile).lexically_normal().string());
+  }
+  if (out.empty()) out.push_back(kPluginFile);  // the dynamic loader's own search path
+  return out;
 }
 
 const Codecs& codecs() {

@@ -5,8 +5,8 @@
 // loading them took 0.17 s at every start of `lvdot`, a third of a 20 s bag's run
 // (docs/benchmarks.md, "Start-up"). So the `lvdot` executable does not link them: they live
 // in a plugin, liblvdot_media.so, loaded on the first picture, compressed image or video.
-// Programs that link the target lvdot_media_codecs (the tests, the Python module, the ROS
-// node) have the same code built in and load nothing.
+// The Python module loads it from beside itself. Programs that link the target
+// lvdot_media_codecs (the tests, the ROS node, the benchmarks) have the same code built in.
 #include <cstddef>
 #include <cstdint>
 #include <memory>
@@ -48,8 +48,10 @@ class Codecs {
 // Throws PluginError naming where it looked; LVDOT_MEDIA_PLUGIN names the file explicitly.
 const Codecs& codecs();
 
-// Where the plugin is looked for, in order, given the running program's path.
-std::vector<std::string> pluginCandidates(const std::string& exe);
+// Where the plugin is looked for, in order: $LVDOT_MEDIA_PLUGIN alone when set; else beside
+// `library` (the shared object holding lvdot's code, "" when that is the executable: the
+// Python module), beside the executable `exe`, and in <exe dir>/../lib/lvdot.
+std::vector<std::string> pluginCandidates(const std::string& exe, const std::string& library = "");
 
 inline cv::Mat decodeImage(const std::uint8_t* data, std::size_t size, int flags) {
   return codecs().decode(data, size, flags);
