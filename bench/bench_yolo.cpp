@@ -1,7 +1,7 @@
 // YOLO color detection (Yolo-Fastest 1.1, OpenCV DNN) on the darknet package's 640 × 424
 // person.jpg, at network inputs 320 and 416 (paper Table II: 34 ms on Orin NX): one OpenCV
-// thread (the default, color.threads 1), and BM_YoloThreads with the given threads; with
-// model:1 the one-class body model.
+// thread, and BM_YoloThreads with the given threads (color.threads 0, the default, leaves
+// OpenCV's one per core); with model:1 the one-class body model.
 #include <benchmark/benchmark.h>
 
 #include <opencv2/core/utility.hpp>
@@ -40,6 +40,7 @@ void runYolo(benchmark::State& state, lvdot::YoloConfig config) {
 void BM_Yolo(benchmark::State& state) {
   lvdot::YoloConfig config;
   config.input_size = static_cast<int>(state.range(0));
+  config.threads = 1;
   runYolo(state, config);
 }
 BENCHMARK(BM_Yolo)->Arg(320)->Arg(416)->Unit(benchmark::kMillisecond);

@@ -20,8 +20,10 @@ struct YoloConfig {
   double nms = 0.45;                           // IoU above which a lower-scored box is dropped
   std::vector<std::string> classes{"person"};  // the dynamic classes kept (names-file names)
   // OpenCV's worker threads. cv::setNumThreads is process-wide: it changes every OpenCV
-  // call in the program, so it is only set when > 0 (0 leaves OpenCV's setting alone).
-  int threads = 1;
+  // call in the program, so it is only set when > 0. 0 leaves OpenCV's setting alone (by
+  // default one thread per core): on 2 idle cores a 320 frame took 5.9 ms against 10.0 ms
+  // on one, the same boxes to the last bit (docs/benchmarks.md, "YOLO on OpenCV's threads").
+  int threads = 0;
 };
 
 }  // namespace lvdot
