@@ -41,12 +41,12 @@ WalkerCheck walkerAt(double rate, double reference_voxel) {
     history.push(k * period, period, walker(speed * k * period, 1000, rng));
   const double now = scans * period;
   const PastScene past = history.past(now, period);
-  EXPECT_NE(past.grid, nullptr);
-  if (past.grid == nullptr) return {};
+  EXPECT_FALSE(past.empty());
+  const PastScene points_only{past.grid, past.centroids, nullptr};  // no visibility test
   const auto fraction =
-      displacedFraction(walker(speed * now, 1000, rng), *past.grid, config.displacement_threshold);
+      points_only.displaced(walker(speed * now, 1000, rng), config.displacement_threshold);
   EXPECT_TRUE(fraction.has_value());
-  return {past.grid->size(), fraction.value_or(-1.0)};
+  return {past.size(), fraction.value_or(-1.0)};
 }
 
 // reference_span_s merges 3 scans at 10 Hz and 6 at 20 Hz: unfiltered, the reference holds
@@ -85,8 +85,8 @@ TEST(SceneHistory, StaticSurfaceIsNotDisplacedAgainstTheFilteredReference) {
   };
   for (int k = 0; k < 10; ++k) history.push(0.1 * k, 0.1, wall());
   const PastScene past = history.past(1.0, 0.1);
-  ASSERT_NE(past.grid, nullptr);
-  const auto fraction = displacedFraction(wall(), *past.grid, config.displacement_threshold);
+  ASSERT_NE(past.centroids, nullptr);
+  const auto fraction = displacedFraction(wall(), *past.centroids, config.displacement_threshold);
   ASSERT_TRUE(fraction.has_value());
   EXPECT_LT(*fraction, 0.02);
 }

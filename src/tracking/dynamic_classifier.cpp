@@ -4,7 +4,6 @@
 #include <cmath>
 #include <limits>
 
-#include "lvdot/core/voxel_filter.hpp"
 #include "lvdot/tracking/frame_period.hpp"
 
 namespace lvdot {
@@ -74,8 +73,11 @@ void vote(DynamicState& state, double stamp, double period, bool candidate, bool
   state.dynamic = state.moving || (state.person && config.person_is_dynamic);
 }
 
-std::optional<double> displacedFraction(const Cloud& points, const NeighborGrid& past,
-                                        double threshold, const RangeImage* visibility) {
+namespace {
+
+template <class Reference>
+std::optional<double> displacedAgainst(const Cloud& points, const Reference& past, double threshold,
+                                       const RangeImage* visibility) {
   int total = 0, displaced = 0;
   for (const Point& p : points) {
     if (!std::isfinite(p.x() + p.y() + p.z())) continue;
@@ -89,6 +91,28 @@ std::optional<double> displacedFraction(const Cloud& points, const NeighborGrid&
   }
   if (total == 0) return std::nullopt;
   return static_cast<double>(displaced) / total;
+}
+
+}  // namespace
+
+std::optional<double> displacedFraction(const Cloud& points, const NeighborGrid& past,
+                                        double threshold, const RangeImage* visibility) {
+  return displacedAgainst(points, past, threshold, visibility);
+}
+
+std::optional<double> displacedFraction(const Cloud& points, const CentroidGrid& past,
+                                        double threshold, const RangeImage* visibility) {
+  return displacedAgainst(points, past, threshold, visibility);
+}
+
+std::size_t PastScene::size() const {
+  return centroids ? centroids->size() : (grid ? grid->size() : 0);
+}
+
+std::optional<double> PastScene::displaced(const Cloud& points, double threshold) const {
+  if (centroids) return displacedFraction(points, *centroids, threshold, visibility);
+  if (grid) return displacedFraction(points, *grid, threshold, visibility);
+  return std::nullopt;
 }
 
 // Keeps the clouds of the last reference_age_s + reference_span_s (and one frame more):
@@ -124,14 +148,18 @@ PastScene SceneHistory::past(double stamp, double period) {
       if (it != newest && !(newest->stamp - it->stamp < config_.reference_span_s - slack)) break;
       merged_.insert(merged_.end(), it->cloud.begin(), it->cloud.end());
     }
-    if (config_.reference_voxel > 0.0) merged_ = voxelDownsample(merged_, config_.reference_voxel);
-    reference_.assign(merged_, 2.0 * config_.displacement_threshold);
+    if (config_.reference_voxel > 0.0)
+      centroids_.assign(merged_, config_.reference_voxel);
+    else
+      reference_.assign(merged_, 2.0 * config_.displacement_threshold);
     // Visibility from the newest reference scan alone: its origin is exact.
     if (config_.visibility_bin_deg > 0.0)
       visibility_.assign(newest->cloud, newest->origin, config_.visibility_bin_deg);
     reference_serial_ = newest->serial;
   }
-  return {&reference_, config_.visibility_bin_deg > 0.0 ? &visibility_ : nullptr};
+  const RangeImage* visibility = config_.visibility_bin_deg > 0.0 ? &visibility_ : nullptr;
+  if (config_.reference_voxel > 0.0) return {nullptr, &centroids_, visibility};
+  return {&reference_, nullptr, visibility};
 }
 
 }  // namespace lvdot

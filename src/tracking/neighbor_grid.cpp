@@ -17,28 +17,29 @@ std::uint64_t pack(std::int64_t i, std::int64_t j, std::int64_t k) {
          ((static_cast<std::uint64_t>(k + kHalf) & kMask) << (2 * kBits));
 }
 
-std::size_t hashOf(std::uint64_t key) {
-  key ^= key >> 33;  // murmur3 finaliser: spreads neighbouring cells over the table
-  key *= 0xff51afd7ed558ccdULL;
-  key ^= key >> 33;
-  return static_cast<std::size_t>(key);
+// Fibonacci hashing: the top bits of the product depend on every bit of the key.
+std::size_t hashOf(std::uint64_t key, int shift) {
+  return static_cast<std::size_t>((key * 0x9E3779B97F4A7C15ULL) >> shift);
 }
 
 bool finite(const Point& p) {
   return std::isfinite(p.x() + p.y() + p.z());
 }
 
-// Clamped before the cast: far-off coordinates alias cells (harmless, distances are checked
-// exactly) but must not overflow.
+// floor(), clamped before the cast: far-off coordinates alias cells (harmless, distances
+// are checked exactly) but must not overflow. Inline: std::floor is a library call on
+// baseline x86-64, three per point. NaN never reaches here (points are checked finite).
 std::int64_t cellIndex(double v) {
-  return static_cast<std::int64_t>(std::clamp(std::floor(v), -1e15, 1e15));
+  v = std::clamp(v, -1e15, 1e15);
+  const auto i = static_cast<std::int64_t>(v);
+  return i - (v < static_cast<double>(i));
 }
 
 }  // namespace
 
 std::size_t NeighborGrid::find(std::uint64_t key) const {
   const std::size_t mask = slots_.size() - 1;
-  std::size_t i = hashOf(key) & mask;
+  std::size_t i = hashOf(key, shift_);
   while (slots_[i].key != key && slots_[i].key != kEmpty) i = (i + 1) & mask;
   return i;
 }
@@ -46,15 +47,23 @@ std::size_t NeighborGrid::find(std::uint64_t key) const {
 void NeighborGrid::assign(const Cloud& cloud, double cell) {
   cell_ = cell;
   points_.clear();
-  slots_.clear();
+  // Empties only the slots the last build filled: clearing the whole table (twice the
+  // points, 16 bytes a slot) cost as much as filling it.
+  for (const std::uint32_t s : order_) slots_[s] = Slot{kEmpty, 0, 0};
+  order_.clear();
   if (!(cell > 0.0) || cloud.empty()) return;
   const double inv = 1.0 / cell;
   std::size_t capacity = 16;
   while (capacity < 2 * cloud.size()) capacity *= 2;  // load factor <= 0.5
-  slots_.assign(capacity, Slot{kEmpty, 0, 0});
+  // Kept while it is at most 4 times what this cloud needs: a table far larger than the
+  // cells spreads them over more cache lines.
+  if (slots_.size() < capacity || slots_.size() > 4 * capacity) {
+    slots_.assign(capacity, Slot{kEmpty, 0, 0});
+    shift_ = 64;
+    for (std::size_t c = capacity; c > 1; c >>= 1) --shift_;
+  }
   // Count points per cell, turn counts into ranges, then scatter: O(N), no sort.
   slot_of_.clear();
-  order_.clear();
   for (const Point& p : cloud) {
     if (!finite(p)) continue;
     const std::uint64_t key =
@@ -80,7 +89,7 @@ void NeighborGrid::assign(const Cloud& cloud, double cell) {
 }
 
 bool NeighborGrid::hasNeighbor(const Point& p, double radius) const {
-  if (slots_.empty() || !finite(p) || !(radius > 0.0)) return false;
+  if (points_.empty() || !finite(p) || !(radius > 0.0)) return false;
   const double inv = 1.0 / cell_;
   const Eigen::Vector3d q = p.cast<double>();
   const float r2 = static_cast<float>(radius * radius);

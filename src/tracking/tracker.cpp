@@ -108,9 +108,8 @@ void Tracker::classify(Track& track, const Detection& detection, const Measureme
   bool candidate = false;
   if (speed_alone) {
     candidate = isCandidate(speed, std::nullopt, track.hits(), dynamic_);
-  } else if (past.grid != nullptr) {
-    const auto displaced = displacedFraction(detection.points, *past.grid,
-                                             dynamic_.displacement_threshold, past.visibility);
+  } else if (!past.empty()) {
+    const auto displaced = past.displaced(detection.points, dynamic_.displacement_threshold);
     const bool no_verdict =
         !displaced && !detection.points.empty() && dynamic_.need_displacement_evidence;
     candidate = !no_verdict && isCandidate(speed, displaced, track.hits(), dynamic_);

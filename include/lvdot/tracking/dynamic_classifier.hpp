@@ -11,6 +11,7 @@
 #include <optional>
 
 #include "lvdot/core/cloud.hpp"
+#include "lvdot/tracking/centroid_grid.hpp"
 #include "lvdot/tracking/neighbor_grid.hpp"
 #include "lvdot/tracking/range_image.hpp"
 
@@ -144,11 +145,19 @@ void vote(DynamicState& state, double stamp, double period, bool candidate, bool
 // With `visibility`, points whose place the earlier scan could not see are left out.
 std::optional<double> displacedFraction(const Cloud& points, const NeighborGrid& past,
                                         double threshold, const RangeImage* visibility = nullptr);
+std::optional<double> displacedFraction(const Cloud& points, const CentroidGrid& past,
+                                        double threshold, const RangeImage* visibility = nullptr);
 
-// The earlier scene a frame is compared with.
+// The earlier scene a frame is compared with: its points (reference_voxel <= 0) or its
+// voxel centroids, whichever is set, and what its newest scan saw.
 struct PastScene {
   const NeighborGrid* grid = nullptr;
+  const CentroidGrid* centroids = nullptr;
   const RangeImage* visibility = nullptr;  // null when disabled
+  bool empty() const { return grid == nullptr && centroids == nullptr; }
+  std::size_t size() const;  // the reference's points
+  // displacedFraction against whichever reference is set; nullopt when none is.
+  std::optional<double> displaced(const Cloud& points, double threshold) const;
 };
 
 // The last scene clouds, as neighbour grids, keyed by stamp. Bounded: it keeps those of
@@ -180,7 +189,8 @@ class SceneHistory {
   };
   DynamicConfig config_;
   std::deque<Entry> entries_;
-  NeighborGrid reference_;
+  NeighborGrid reference_;  // reference_voxel <= 0
+  CentroidGrid centroids_;  // reference_voxel > 0
   RangeImage visibility_;
   Cloud merged_;
   long serial_ = 0;

@@ -33,6 +33,7 @@ class NeighborGrid {
 
   double cell_ = 0.0;
   std::vector<Slot> slots_;  // open addressing, power-of-two size, linear probing
+  int shift_ = 64;           // 64 - log2(slots_.size()): the hash's top bits index slots_
   Cloud points_;             // grouped by cell
   std::vector<std::uint32_t> slot_of_, order_;  // build scratch, kept for reuse
 };
