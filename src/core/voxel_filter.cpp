@@ -27,24 +27,11 @@ void voxelDownsample(const Cloud& cloud, double voxel_size, Cloud& out, VoxelHas
   };
   struct Scratch {
     std::vector<Voxel> voxels;
-    std::vector<std::uint64_t> keys;
-    std::vector<int> kept;  // indices of the finite points
     std::vector<std::uint64_t> voxel_keys;
     std::size_t last_voxels = 0;
   };
   thread_local Scratch scratch;
   std::vector<Voxel>& voxels = scratch.voxels;
-  std::vector<std::uint64_t>& keys = scratch.keys;
-  std::vector<int>& kept = scratch.kept;
-  keys.clear();
-  kept.clear();
-  for (std::size_t i = 0; i < cloud.size(); ++i) {
-    const Point& p = cloud[i];
-    if (!p.allFinite()) continue;  // one NaN would poison its voxel's centroid
-    const Eigen::Vector3i v = voxelOf(p, inv);
-    keys.push_back(voxelKey(v.x(), v.y(), v.z()));
-    kept.push_back(static_cast<int>(i));
-  }
   // Sized for a guess of the voxels, not for the points: it grows when needed, and a table
   // for 110,000 points would be 16 times the 7,800 voxels they fill. The guess is the last
   // call's count when that was larger: a caller filtering like clouds (the tracker's
@@ -55,23 +42,38 @@ void voxelDownsample(const Cloud& cloud, double voxel_size, Cloud& out, VoxelHas
   // Room for every point to open a voxel, so that a new voxel is a select, not a branch:
   // whether a point opens one is a coin flip in a sparse cloud, and mispredicting it was a
   // third of the loop. (0 + p, not p: the same bits as summing from zero, -0 included.)
-  if (voxels.size() < keys.size()) {
-    voxels.resize(keys.size());
-    scratch.voxel_keys.resize(keys.size());
+  if (voxels.size() < cloud.size()) {
+    voxels.resize(cloud.size());
+    scratch.voxel_keys.resize(cloud.size());
   }
   Voxel* const data = voxels.data();
   std::uint64_t* const key_of = scratch.voxel_keys.data();
+  // Each point's key is computed kAhead points early and its slot prefetched then: a table
+  // larger than the cache misses on every look-up, and only look-ups issued ahead overlap.
+  constexpr std::uint64_t kSkip = ~0ULL;  // no voxel key has all 64 bits set
+  constexpr std::size_t kAhead = 16;
+  const auto keyOf = [&](std::size_t i) {
+    const Point& p = cloud[i];
+    if (!p.allFinite()) return kSkip;  // one NaN would poison its voxel's centroid
+    const Eigen::Vector3i v = voxelOf(p, inv);
+    const std::uint64_t key = voxelKey(v.x(), v.y(), v.z());
+    index.prefetch(key);
+    return key;
+  };
+  std::uint64_t ahead[kAhead];
+  const std::size_t n = cloud.size();
+  for (std::size_t i = 0; i < std::min(n, kAhead); ++i) ahead[i] = keyOf(i);
   int opened = 0;
-  constexpr std::size_t kAhead = 16;  // look-ups in flight
-  for (std::size_t k = 0; k < keys.size(); ++k) {
-    if (k + kAhead < keys.size()) index.prefetch(keys[k + kAhead]);
-    const int id = index.insert(keys[k], opened);
+  for (std::size_t i = 0; i < n; ++i) {
+    const std::uint64_t key = ahead[i % kAhead];
+    if (i + kAhead < n) ahead[i % kAhead] = keyOf(i + kAhead);
+    if (key == kSkip) continue;
+    const int id = index.insert(key, opened);
     const bool fresh = id == opened;
     opened += fresh ? 1 : 0;
     Voxel& voxel = data[id];
-    key_of[id] = keys[k];
-    voxel.sum =
-        (fresh ? Eigen::Vector3f::Zero() : voxel.sum) + cloud[static_cast<std::size_t>(kept[k])];
+    key_of[id] = key;
+    voxel.sum = (fresh ? Eigen::Vector3f::Zero() : voxel.sum) + cloud[i];
     voxel.count = (fresh ? 0 : voxel.count) + 1;
   }
   const auto count = static_cast<std::size_t>(opened);
