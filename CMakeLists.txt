@@ -50,18 +50,17 @@ target_include_directories(lvdot SYSTEM PUBLIC ${OpenCV_INCLUDE_DIRS})
 set(LVDOT_MEDIA_INSTALL_DIR lib/lvdot)
 target_compile_definitions(lvdot PRIVATE LVDOT_MEDIA_INSTALL_DIR="${LVDOT_MEDIA_INSTALL_DIR}")
 
-# OpenCV's imgcodecs and videoio behind lvdot/media/codecs.hpp, twice: built in for the
-# programs that link lvdot_media_codecs, and as the plugin the `lvdot` executable loads on
-# its first picture, compressed image or video (beside it in the build tree).
+# OpenCV's imgcodecs and videoio behind lvdot/media/codecs.hpp, compiled once and used
+# twice: linked into the programs that link lvdot_media_codecs, and as the plugin the
+# `lvdot` executable loads on its first picture, compressed image or video (beside it in
+# the build tree). The plugin takes the objects alone, not lvdot's static library.
 add_library(lvdot_media_codecs OBJECT ${LVDOT_MEDIA_SOURCE})
 set_target_properties(lvdot_media_codecs PROPERTIES POSITION_INDEPENDENT_CODE ON)
 target_link_libraries(lvdot_media_codecs PUBLIC lvdot ${LVDOT_OPENCV_MEDIA_LIBS}
                                          PRIVATE lvdot_options)
-add_library(lvdot_media_plugin MODULE ${LVDOT_MEDIA_SOURCE})
+add_library(lvdot_media_plugin MODULE $<TARGET_OBJECTS:lvdot_media_codecs>)
 set_target_properties(lvdot_media_plugin PROPERTIES OUTPUT_NAME lvdot_media
                       LIBRARY_OUTPUT_DIRECTORY ${CMAKE_BINARY_DIR})
-target_include_directories(lvdot_media_plugin PRIVATE ${CMAKE_CURRENT_SOURCE_DIR}/include)
-target_include_directories(lvdot_media_plugin SYSTEM PRIVATE ${OpenCV_INCLUDE_DIRS})
 target_link_libraries(lvdot_media_plugin PRIVATE ${LVDOT_OPENCV_MEDIA_LIBS} lvdot_options)
 install(TARGETS lvdot_media_plugin LIBRARY DESTINATION ${LVDOT_MEDIA_INSTALL_DIR})
 
