@@ -8,6 +8,7 @@
 #include <vector>
 
 #include "lvdot/core/cloud.hpp"
+#include "lvdot/tracking/angular_bins.hpp"
 
 namespace lvdot {
 
@@ -29,8 +30,7 @@ class RangeImage {
  private:
   int bin(const Eigen::Vector3f& d, float* range) const;
   Eigen::Vector3f origin_ = Eigen::Vector3f::Zero();
-  float inv_bin_ = 1.0f;  // bins per radian
-  int cols_ = 0, rows_ = 0;
+  AngularBins bins_;           // rebuilt only when the bin size changes
   std::vector<float> ranges_;  // nearest return per bin, +inf when none
 };
 
