@@ -51,6 +51,22 @@ float diamond(float x, float y) {
 }
 constexpr int kCells = 8192;
 
+// From `guess`, the bin b (0 .. n - 1) past edge b and before edge b + 1, where side(k)
+// (k = 1 .. n - 1) says whether the direction lies past edge k (+1), before it (-1) or too
+// near to tell (0). -1 when an edge is too near, or the guess was off by more than two.
+template <class Side>
+int settle(int guess, int n, const Side& side) {
+  const auto at = [&](int k) { return k <= 0 ? 1 : (k >= n ? -1 : side(k)); };
+  int b = guess;
+  for (int moves = 0; moves < 3; ++moves) {
+    const int below = at(b), above = at(b + 1);
+    if (below == 0 || above == 0) return -1;
+    if (below > 0 && above < 0) return b;
+    b += below < 0 ? -1 : 1;
+  }
+  return -1;
+}
+
 }  // namespace
 
 AngularBins::AngularBins(double bin_deg) : bin_deg_(bin_deg) {
@@ -103,14 +119,11 @@ int AngularBins::exactOf(const Eigen::Vector3f& d, float range) const {
 
 // Column c holds the directions at or past edge c and before edge c + 1. Which side of an
 // edge a direction lies on is the sign of its cross product with the edge, asked to exceed
-// kMargin times the direction's length; a guess off by one moves one column.
+// kMargin times the direction's length.
 int AngularBins::fastCol(float x, float y) const {
   if (y == 0.0f) return -1;  // ±0 decides between -π and π
   const double dx = x, dy = y, reach = kMargin * (std::abs(dx) + std::abs(dy));  // >= |d| kMargin
-  // +1: past edge k, -1: before it, 0: too near.
   const auto side = [&](int k) {
-    if (k <= 0) return 1;
-    if (k >= cols_) return -1;
     const double cross =
         col_cos_[static_cast<std::size_t>(k)] * dy - col_sin_[static_cast<std::size_t>(k)] * dx;
     return cross > reach ? 1 : (cross < -reach ? -1 : 0);
@@ -121,33 +134,19 @@ int AngularBins::fastCol(float x, float y) const {
   // The cross products tell sides modulo 2π: the guess must be on y's side of ±π, which a
   // pseudo-angle rounded to 2 (y tiny against x < 0) is not.
   if (x < 0.0f && (y > 0.0f) != (c >= cols_ / 2)) c = y > 0.0f ? cols_ - 1 : 0;
-  for (int moves = 0; moves < 3; ++moves) {
-    const int below = side(c), above = side(c + 1);
-    if (below == 0 || above == 0) return -1;
-    if (below > 0 && above < 0) return c;
-    c += below < 0 ? -1 : 1;
-  }
-  return -1;
+  return settle(c, cols_, side);
 }
 
 int AngularBins::fastRow(float sine) const {
   if (!(std::abs(sine) < 0.999f)) return -1;  // the clamp and asin's steep ends
   const double s = sine;
   const auto side = [&](int k) {
-    if (k <= 0) return 1;
-    if (k >= rows_) return -1;
     const double edge = row_sine_[static_cast<std::size_t>(k)];
     return s > edge + kMargin ? 1 : (s < edge - kMargin ? -1 : 0);
   };
-  int r = row_guess_[static_cast<std::size_t>(
+  const int guess = row_guess_[static_cast<std::size_t>(
       std::min(static_cast<int>((sine + 1.0f) * (kCells / 2)), kCells - 1))];
-  for (int moves = 0; moves < 3; ++moves) {
-    const int below = side(r), above = side(r + 1);
-    if (below == 0 || above == 0) return -1;
-    if (below > 0 && above < 0) return r;
-    r += below < 0 ? -1 : 1;
-  }
-  return -1;
+  return settle(guess, rows_, side);
 }
 
 int AngularBins::of(const Eigen::Vector3f& d, float range) const {
