@@ -23,6 +23,7 @@ association:
   box_gate_from_last_seen: true  # an unseen person may have stopped: gate the whole way
   unmatched_cost: 1.2     # two poor pairs do not beat one good pair and a new track
   box_unseen_weight: 0.25 # a track seen just now explains a box better than a coasting one
+  box_max_height_change: 0.35  # a cart (0.9 m tall) is no person (1.5-1.9 m)
 kalman:                   # boxes jitter more than clusters: smoother, near constant velocity
   r_pos: 0.03             # at range_noise_ref_m, and when the sensor's position is unknown
   r_vel: 0.9

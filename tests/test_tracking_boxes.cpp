@@ -292,5 +292,49 @@ TEST(TrackingBoxes, UnseenWeightPrefersTheTrackSeenJustNow) {
   EXPECT_EQ(weighed[0].first, 0);
 }
 
+// A cart's box (0.9 m tall) is not a person's (1.7 m): outside the height gate wherever it
+// lies, as a footprint without yaw changes with the cart's heading and its height does not.
+TEST(TrackingBoxes, HeightGateKeepsACartFromAPersonsTrack) {
+  AssociationConfig config;
+  TrackCandidate track;
+  track.expected.center = Eigen::Vector3d(0, 0, 0.85);
+  track.expected.size = Eigen::Vector3d(0.5, 0.5, 1.7);
+  FeatureInput cart{Eigen::Vector3d(0.3, 0, 0.45), Eigen::Vector3d(1.0, 0.6, 0.9), 0.0, {}, ""};
+  EXPECT_LT(boxCost(config, track, cart), kForbidden);  // no gate by default
+  config.box_max_height_change = 0.35;                  // 0.8 / 1.7 = 0.47 is too much
+  EXPECT_EQ(boxCost(config, track, cart), kForbidden);
+  FeatureInput shorter = track.expected;  // a person seen 1.3 m tall: 0.24, kept
+  shorter.size.z() = 1.3;
+  EXPECT_LT(boxCost(config, track, shorter), kForbidden);
+}
+
+// A pusher hidden behind a cart: their established track coasts next to the cart's box. The
+// hand-over to an established track obeys the association's gates, so the cart keeps its own
+// track; before, the box went to the pusher's track (and the cart's was merged away).
+TEST(TrackingBoxes, HandOverObeysTheHeightGate) {
+  TrackerConfig config;
+  config.merge_distance = 0.5;
+  AssociationConfig association;
+  association.box_max_height_change = 0.35;
+  Tracker tracker(config, association);
+  auto cart = [](double x) {
+    Detection d = person(x, 0);
+    d.box = d.visible = Box3{Eigen::Vector3d(x, 0, 0.45), Eigen::Vector3d(0.6, 0.6, 0.9)};
+    return d;
+  };
+  for (int i = 0; i < 10; ++i) tracker.update(frame(0.1 * i, {person(0, 0)}), nullptr);
+  tracker.update(frame(1.0, {person(0, 0), cart(0.8)}), nullptr);
+  ASSERT_EQ(tracker.tracks().size(), 2u);
+  const int pusher = tracker.tracks()[0].id(), cart_id = tracker.tracks()[1].id();
+  for (int i = 11; i < 14; ++i) {
+    const ObstacleFrame out =
+        tracker.update(frame(0.1 * i, {cart(0.8 - 0.15 * (i - 10))}), nullptr);
+    for (const Obstacle& o : out.obstacles) {
+      if (std::abs(o.box.center.x() - (0.8 - 0.15 * (i - 10))) >= 0.2) continue;
+      EXPECT_EQ(o.id, cart_id) << "frame " << i << ", the pusher's track is " << pusher;
+    }
+  }
+}
+
 }  // namespace
 }  // namespace lvdot

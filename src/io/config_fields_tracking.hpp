@@ -70,6 +70,8 @@ void visitAssociation(AssociationConfig& c, V& v) {
           "an unseen track's box distance from the segment last seen -> predicted");
   v.field("box_size_weight", c.box_size_weight,
           "cost per unit of relative size change of a box pair", kNonNegative);
+  v.field("box_max_height_change", c.box_max_height_change,
+          "largest relative change of height a box pair may show (1: no gate)", kUnit);
   v.field("box_unseen_weight", c.box_unseen_weight,
           "weight of 2 ln(gate / box_gate) added to a box pair's cost: a track unseen for a "
           "while explains a box less well",

@@ -63,6 +63,10 @@ double boxCost(const AssociationConfig& config, const TrackCandidate& track,
     if (big > 0.0)
       change = std::max(change, std::abs(track.expected.size[i] - detection.size[i]) / big);
   }
+  const double tall = std::max(track.expected.size.z(), detection.size.z());
+  const double height_change =
+      tall > 0.0 ? std::abs(track.expected.size.z() - detection.size.z()) / tall : 0.0;
+  if (!(height_change <= config.box_max_height_change)) return kForbidden;
   // A Gaussian's negative log-likelihood also grows with its spread: the log term makes a
   // track unseen for a while (wide gate) explain a box less well than one seen just now.
   const double spread = config.box_unseen_weight * 2.0 * std::log(gate / config.box_gate);

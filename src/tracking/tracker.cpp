@@ -138,7 +138,7 @@ ObstacleFrame Tracker::update(const DetectionFrame& frame, const Cloud* scene_cl
   const PastScene past = have_scene ? scenes_.past(stamp, period_.seconds()) : PastScene{};
   std::vector<char> track_matched(tracks_.size(), 0), det_matched(meas.size(), 0);
   std::vector<std::pair<int, int>> pairs = matchInStages(meas, dt, stamp);
-  handOver(pairs, meas);
+  handOver(pairs, meas, dt, stamp);
   for (const auto& [ti, dj] : pairs) {
     tracks_[ti].update(meas[dj], stamp);
     classify(tracks_[ti], *source[dj], meas[dj], past, have_scene, stamp);

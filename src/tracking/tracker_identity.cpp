@@ -62,7 +62,7 @@ void Tracker::dropTracks(const std::vector<char>& drop, std::vector<char>& match
 // unmatched for mergeDuplicates to drop: of two tracks on one person the established
 // identity survives, whichever won this frame's assignment.
 void Tracker::handOver(std::vector<std::pair<int, int>>& pairs,
-                       const std::vector<Measurement>& meas) const {
+                       const std::vector<Measurement>& meas, double dt, double stamp) const {
   if (!(config_.merge_distance > 0.0)) return;
   std::vector<char> taken(tracks_.size(), 0);
   for (const auto& p : pairs) taken[static_cast<std::size_t>(p.first)] = 1;
@@ -76,7 +76,12 @@ void Tracker::handOver(std::vector<std::pair<int, int>>& pairs,
           !compatibleClasses(tracks_[k].cls(), m.cls))
         continue;
       const double d = (tracks_[k].position() - c).head<2>().norm();
-      if (d < best_d) best = static_cast<int>(k), best_d = d;
+      if (!(d < best_d)) continue;
+      // The association's own gates too: a coasting pusher's track that drifts over the
+      // cart ahead must not take the cart's box.
+      const Eigen::MatrixXd cost =
+          associationCost(association_, {candidateOf(tracks_[k], stamp)}, {featureOf(m)}, dt);
+      if (cost(0, 0) < kForbidden) best = static_cast<int>(k), best_d = d;
     }
     if (best < 0) continue;
     taken[static_cast<std::size_t>(ti)] = 0;

@@ -38,6 +38,10 @@ struct AssociationConfig {
   double box_gate_max = 2.0;         // m
   double box_min_iou = 0.0;
   double box_size_weight = 0.5;
+  // Largest relative change of a box's height a pair may show (1: no gate). A cart (0.9 m
+  // tall) is not a person (1.5-1.9 m): a change of 0.4 or more. The height, as boxes come
+  // without yaw: an axis-aligned footprint changes as the object turns, its height does not.
+  double box_max_height_change = 1.0;
   // Measure a box's distance to an unseen track from the nearest point of the segment
   // between where it was last seen and where its prediction has it: the person walked on as
   // predicted, stopped, or anything between. A young track's velocity, from a few noisy

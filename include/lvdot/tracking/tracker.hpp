@@ -117,8 +117,8 @@ class Tracker {
   bool clearForBirth(const Measurement& m) const;
   std::vector<Measurement> suppressDuplicates(std::vector<Measurement> meas,
                                               std::vector<const Detection*>& source) const;
-  void handOver(std::vector<std::pair<int, int>>& pairs,
-                const std::vector<Measurement>& meas) const;
+  void handOver(std::vector<std::pair<int, int>>& pairs, const std::vector<Measurement>& meas,
+                double dt, double stamp) const;
   void mergeDuplicates(std::vector<char>& matched);
   void dropTracks(const std::vector<char>& drop, std::vector<char>& matched);
   std::vector<std::pair<int, int>> reidentify(const std::vector<Measurement>& meas,
