@@ -161,7 +161,7 @@ ObstacleFrame Tracker::update(const DetectionFrame& frame, const Cloud* scene_cl
     ++alive;
   }
   tracks_.erase(tracks_.begin() + static_cast<std::ptrdiff_t>(alive), tracks_.end());
-  mergeDuplicates(matched);
+  mergeDuplicates(matched, stamp);
 
   std::vector<int> unborn;
   for (std::size_t j = 0; j < meas.size(); ++j)

@@ -93,7 +93,7 @@ void Tracker::handOver(std::vector<std::pair<int, int>>& pairs,
 
 // Of two tracks on one object the one matched this frame stays (both matched: the one with
 // more detections, then the older): the survivor keeps its id, the other is dropped.
-void Tracker::mergeDuplicates(std::vector<char>& matched) {
+void Tracker::mergeDuplicates(std::vector<char>& matched, double stamp) {
   if (!(config_.merge_distance > 0.0)) return;
   std::vector<char> drop(tracks_.size(), 0);
   for (std::size_t i = 0; i < tracks_.size(); ++i) {
@@ -103,6 +103,8 @@ void Tracker::mergeDuplicates(std::vector<char>& matched) {
       if (!(d < config_.merge_distance)) continue;
       const bool keep_i =
           matched[i] != matched[j] ? matched[i] != 0 : tracks_[i].hits() >= tracks_[j].hits();
+      const Track& gone = tracks_[keep_i ? j : i];
+      if (stamp - gone.lastHit() > config_.merge_max_unseen_s) continue;  // hidden, not twice
       drop[keep_i ? j : i] = 1;  // i is the older: birth order
     }
   }

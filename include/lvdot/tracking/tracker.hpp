@@ -72,6 +72,9 @@ struct TrackerConfig {
   // more detections is handed to that one: the established identity stays. Two people's
   // centres stay apart by their bodies' width (0.4 m and more). 0: off.
   double merge_distance = 0.0;
+  // A track unseen for longer than this (s) is not merged away: a person hidden behind
+  // another is where their coasting track meets the other's, and is no duplicate.
+  double merge_max_unseen_s = std::numeric_limits<double>::infinity();
   // Boxes of one class whose centres lie this close (planar, m) to a higher-scoring box of
   // the frame are its duplicates and dropped before matching (non-maximum suppression by
   // distance): a second box on one person would otherwise feed a second track, or pull a
@@ -119,7 +122,7 @@ class Tracker {
                                               std::vector<const Detection*>& source) const;
   void handOver(std::vector<std::pair<int, int>>& pairs, const std::vector<Measurement>& meas,
                 double dt, double stamp) const;
-  void mergeDuplicates(std::vector<char>& matched);
+  void mergeDuplicates(std::vector<char>& matched, double stamp);
   void dropTracks(const std::vector<char>& drop, std::vector<char>& matched);
   std::vector<std::pair<int, int>> reidentify(const std::vector<Measurement>& meas,
                                               const std::vector<int>& unmatched,
