@@ -15,6 +15,7 @@ tracker:
   coast_output_in_view_s: 0.6  # s: a person in plain view the detector missed is still there
   birth_clearance: 0.6    # m: a duplicate box next to a track is not a new person
   merge_distance: 0.3     # m: two tracks this close follow one person; the duplicate goes
+  merge_max_unseen_s: 0.4 # s: a track unseen longer is a hidden person, not a duplicate
   nms_distance: 0.45      # m: the weaker of two boxes this close is the same person twice
   reid_seconds: 3.0       # a lost track waits 3 s more for its person to reappear
 association:

@@ -336,5 +336,26 @@ TEST(TrackingBoxes, HandOverObeysTheHeightGate) {
   }
 }
 
+// A walker hidden behind a person standing still: their coasting track passes the standing
+// person's within merge_distance. It is no duplicate (unseen for 0.6 s by then), so with
+// merge_max_unseen_s it survives to be matched again; without, it was merged away.
+TEST(TrackingBoxes, MergeSparesATrackUnseenForLong) {
+  auto run = [](double max_unseen) {
+    TrackerConfig config;
+    config.merge_distance = 0.3;
+    config.merge_max_unseen_s = max_unseen;
+    config.max_coast_seconds = 2.0;  // coasts through the 1 s hidden
+    Tracker tracker(config);
+    for (int i = 0; i < 20; ++i) {
+      std::vector<Detection> boxes{person(0, 0)};
+      if (i < 10) boxes.push_back(person(2.0 - 0.1 * i, 0.05));  // walks at 1 m/s, then hidden
+      tracker.update(frame(0.1 * i, boxes), nullptr);
+    }
+    return tracker.tracks().size();
+  };
+  EXPECT_EQ(run(0.0), 1u);
+  EXPECT_EQ(run(0.4), 2u);
+}
+
 }  // namespace
 }  // namespace lvdot

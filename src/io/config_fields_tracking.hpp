@@ -38,7 +38,7 @@ void visitTracker(TrackerConfig& c, V& v) {
           "m, of two tracks this close the one with fewer detections is dropped (0: off)",
           kNonNegative);
   v.field("merge_max_unseen_s", c.merge_max_unseen_s,
-          "s, a track unseen longer is not merged away (inf: any)", kNonNegative);
+          "s, a track unseen longer is not merged away (0: any)", kNonNegative);
   v.field("nms_distance", c.nms_distance,
           "m, a box this close to a higher-scoring box of its class is dropped (0: off)",
           kNonNegative);

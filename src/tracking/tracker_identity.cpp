@@ -104,7 +104,8 @@ void Tracker::mergeDuplicates(std::vector<char>& matched, double stamp) {
       const bool keep_i =
           matched[i] != matched[j] ? matched[i] != 0 : tracks_[i].hits() >= tracks_[j].hits();
       const Track& gone = tracks_[keep_i ? j : i];
-      if (stamp - gone.lastHit() > config_.merge_max_unseen_s) continue;  // hidden, not twice
+      if (config_.merge_max_unseen_s > 0.0 && stamp - gone.lastHit() > config_.merge_max_unseen_s)
+        continue;                // hidden, not seen twice
       drop[keep_i ? j : i] = 1;  // i is the older: birth order
     }
   }

@@ -73,8 +73,8 @@ struct TrackerConfig {
   // centres stay apart by their bodies' width (0.4 m and more). 0: off.
   double merge_distance = 0.0;
   // A track unseen for longer than this (s) is not merged away: a person hidden behind
-  // another is where their coasting track meets the other's, and is no duplicate.
-  double merge_max_unseen_s = std::numeric_limits<double>::infinity();
+  // another is where their coasting track meets the other's, and is no duplicate. 0: any.
+  double merge_max_unseen_s = 0.0;
   // Boxes of one class whose centres lie this close (planar, m) to a higher-scoring box of
   // the frame are its duplicates and dropped before matching (non-maximum suppression by
   // distance): a second box on one person would otherwise feed a second track, or pull a
