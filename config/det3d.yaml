@@ -4,9 +4,9 @@
 # in plain view need it; without it they are off and the rest applies.)
 # A learned detector misses people in bursts and reports clutter and duplicates. Measured on
 # the noisy det3d.jsonl of `lvdot sim` (office, corridor, crowd, moving_robot; 20 s each;
-# `lvdot eval --all-obstacles`, IoU 0.3), fresh held-out seeds 41-45 (101 true tracks): MOTA
-# 0.928 with 14 identity switches, against 0.675 / 551 for the AB3DMOT baseline (`--tracker
-# ab3dmot`) and 0.997 on the same boxes without noise. Tables and commands in
+# `lvdot eval --all-obstacles`, IoU 0.3), fresh held-out seeds 61-65 (101 true tracks): MOTA
+# 0.930 with 12 identity switches, against 0.675 / 523 for the AB3DMOT baseline (`--tracker
+# ab3dmot`) and 0.998 on the same boxes without noise. Tables and commands in
 # docs/benchmarks.md.
 tracker:
   max_coast_seconds: 2.0  # keep a lost person's track through a burst of misses
