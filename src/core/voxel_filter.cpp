@@ -11,8 +11,8 @@ namespace lvdot {
 
 void voxelDownsample(const Cloud& cloud, double voxel_size, Cloud& out, VoxelHash& index,
                      std::vector<std::uint64_t>* voxel_keys) {
-  index.reset(0);
   if (cloud.empty() || !(voxel_size > 0.0)) {
+    index.reset(0);
     out.assign(cloud.begin(), cloud.end());
     if (voxel_keys) voxel_keys->clear();
     return;
