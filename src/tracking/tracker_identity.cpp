@@ -58,7 +58,8 @@ void Tracker::dropTracks(const std::vector<char>& drop, std::vector<char>& match
 }
 
 // A box matched to a young track but lying within merge_distance of an unmatched track
-// with more detections goes to that one (the closest such), and the young track is left
+// with more detections, and inside the association's gates for it, goes to that one (the
+// closest such), and the young track is left
 // unmatched for mergeDuplicates to drop: of two tracks on one person the established
 // identity survives, whichever won this frame's assignment.
 void Tracker::handOver(std::vector<std::pair<int, int>>& pairs,
@@ -92,7 +93,8 @@ void Tracker::handOver(std::vector<std::pair<int, int>>& pairs,
 }
 
 // Of two tracks on one object the one matched this frame stays (both matched: the one with
-// more detections, then the older): the survivor keeps its id, the other is dropped.
+// more detections, then the older): the survivor keeps its id, the other is dropped. A
+// track unseen for more than merge_max_unseen_s is spared: a hidden person, not a duplicate.
 void Tracker::mergeDuplicates(std::vector<char>& matched, double stamp) {
   if (!(config_.merge_distance > 0.0)) return;
   std::vector<char> drop(tracks_.size(), 0);
