@@ -59,9 +59,8 @@ void Tracker::dropTracks(const std::vector<char>& drop, std::vector<char>& match
 
 // A box matched to a young track but lying within merge_distance of an unmatched track
 // with more detections, and inside the association's gates for it, goes to that one (the
-// closest such), and the young track is left
-// unmatched for mergeDuplicates to drop: of two tracks on one person the established
-// identity survives, whichever won this frame's assignment.
+// closest such), and the young track is left unmatched for mergeDuplicates to drop: of two
+// tracks on one person the established identity survives, whichever won the assignment.
 void Tracker::handOver(std::vector<std::pair<int, int>>& pairs,
                        const std::vector<Measurement>& meas, double dt, double stamp) const {
   if (!(config_.merge_distance > 0.0)) return;
