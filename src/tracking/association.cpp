@@ -57,15 +57,13 @@ double boxCost(const AssociationConfig& config, const TrackCandidate& track,
   if (!(distance <= gate)) return kForbidden;  // also rejects NaN
   const Box3 a{track.expected.center, track.expected.size}, b{detection.center, detection.size};
   if (config.box_min_iou > 0.0 && !(iou(a, b) >= config.box_min_iou)) return kForbidden;
-  double change = 0.0;
+  double change = 0.0, height_change = 0.0;  // relative: largest side's, and the height's
   for (int i = 0; i < 3; ++i) {
     const double big = std::max(track.expected.size[i], detection.size[i]);
-    if (big > 0.0)
-      change = std::max(change, std::abs(track.expected.size[i] - detection.size[i]) / big);
+    const double rel = big > 0.0 ? std::abs(track.expected.size[i] - detection.size[i]) / big : 0.0;
+    change = std::max(change, rel);
+    if (i == 2) height_change = rel;
   }
-  const double tall = std::max(track.expected.size.z(), detection.size.z());
-  const double height_change =
-      tall > 0.0 ? std::abs(track.expected.size.z() - detection.size.z()) / tall : 0.0;
   if (!(height_change <= config.box_max_height_change)) return kForbidden;
   // A Gaussian's negative log-likelihood also grows with its spread: the log term makes a
   // track unseen for a while (wide gate) explain a box less well than one seen just now.

@@ -104,10 +104,11 @@ void Tracker::mergeDuplicates(std::vector<char>& matched, double stamp) {
       if (!(d < config_.merge_distance)) continue;
       const bool keep_i =
           matched[i] != matched[j] ? matched[i] != 0 : tracks_[i].hits() >= tracks_[j].hits();
-      const Track& gone = tracks_[keep_i ? j : i];
-      if (config_.merge_max_unseen_s > 0.0 && stamp - gone.lastHit() > config_.merge_max_unseen_s)
-        continue;                // hidden, not seen twice
-      drop[keep_i ? j : i] = 1;  // i is the older: birth order
+      const std::size_t gone = keep_i ? j : i;  // i is the older: birth order
+      if (config_.merge_max_unseen_s > 0.0 &&
+          stamp - tracks_[gone].lastHit() > config_.merge_max_unseen_s)
+        continue;  // hidden, not seen twice
+      drop[gone] = 1;
     }
   }
   dropTracks(drop, matched);
