@@ -4,9 +4,9 @@
 # in plain view need it; without it they are off and the rest applies.)
 # A learned detector misses people in bursts and reports clutter and duplicates. Measured on
 # the noisy det3d.jsonl of `lvdot sim` (office, corridor, crowd, moving_robot; 20 s each;
-# `lvdot eval --all-obstacles`, IoU 0.3), fresh held-out seeds 61-65 (101 true tracks): MOTA
-# 0.930 with 12 identity switches, against 0.675 / 523 for the AB3DMOT baseline (`--tracker
-# ab3dmot`) and 0.998 on the same boxes without noise. Tables and commands in
+# `lvdot eval --all-obstacles`, IoU 0.3), fresh held-out seeds 81-85 (102 true tracks): MOTA
+# 0.933 with 7 identity switches, against 0.667 / 550 for the AB3DMOT baseline (`--tracker
+# ab3dmot`) and 0.997 / 5 on the same boxes without noise. Tables and commands in
 # docs/benchmarks.md.
 tracker:
   max_coast_seconds: 2.0  # keep a lost person's track through a burst of misses
@@ -17,7 +17,7 @@ tracker:
   merge_distance: 0.3     # m: two tracks this close follow one person; the duplicate goes
   merge_max_unseen_s: 0.4 # s: a track unseen longer is a hidden person, not a duplicate
   nms_distance: 0.45      # m: the weaker of two boxes this close is the same person twice
-  reid_seconds: 3.0       # a lost track waits 3 s more for its person to reappear
+  reid_seconds: 6.0       # a lost track waits 6 s more: people stay hidden behind others that long
 association:
   box_gate: 0.8           # m, planar centre gate of a box against the prediction
   box_gate_per_second: 0.8
