@@ -151,3 +151,16 @@ TEST(Config, FloorKeys) {
   EXPECT_NE(errorOf("floor: {min_radius: 9}").find("floor.min_radius"), std::string::npos);
   EXPECT_NE(errorOf("floor: {min_cells: 2}").find("floor.min_cells"), std::string::npos);
 }
+
+// The configurations shipped in config/ load (a renamed key would make them fail for every
+// user who follows the README), and det3d.yaml holds the settings its figures were measured
+// with.
+TEST(Config, ShippedFilesLoad) {
+  const std::string dir = std::string(LVDOT_SOURCE_DIR) + "/config/";
+  for (const char* name : {"det3d.yaml", "two_cameras.yaml"})
+    EXPECT_NO_THROW(loadConfig(dir + name)) << name;
+  const Config det3d = loadConfig(dir + "det3d.yaml");
+  EXPECT_DOUBLE_EQ(det3d.tracker.reid_seconds, 6.0);
+  EXPECT_DOUBLE_EQ(det3d.tracker.merge_max_unseen_s, 0.4);
+  EXPECT_DOUBLE_EQ(det3d.association.box_max_height_change, 0.35);
+}
