@@ -18,6 +18,8 @@ tracker:
   merge_max_unseen_s: 0.4 # s: a track unseen longer is a hidden person, not a duplicate
   nms_distance: 0.45      # m: the weaker of two boxes this close is the same person twice
   reid_seconds: 6.0       # a lost track waits 6 s more: people stay hidden behind others that long
+  low_score_coast_s: 1.0  # s: in a burst of misses a person's rare boxes score low; a track
+  low_score_gate: 0.5     # ... unseen this long takes them, if within 0.5 m of its prediction
 association:
   box_gate: 0.8           # m, planar centre gate of a box against the prediction
   box_gate_per_second: 0.8

@@ -163,4 +163,6 @@ TEST(Config, ShippedFilesLoad) {
   EXPECT_DOUBLE_EQ(det3d.tracker.reid_seconds, 6.0);
   EXPECT_DOUBLE_EQ(det3d.tracker.merge_max_unseen_s, 0.4);
   EXPECT_DOUBLE_EQ(det3d.association.box_max_height_change, 0.35);
+  EXPECT_DOUBLE_EQ(det3d.tracker.low_score_coast_s, 1.0);
+  EXPECT_DOUBLE_EQ(det3d.tracker.low_score_gate, 0.5);
 }

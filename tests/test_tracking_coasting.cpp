@@ -1,7 +1,8 @@
 // What the tracker reports of another detector's boxes between detections and at birth:
 // coasting in plain view (coast_output_in_view_s), the line-of-sight test behind it, the
 // score that confirms a track at once (confirm_score), and the range-scaled noise of the
-// filter (kalman.range_noise_per_m).
+// filter (kalman.range_noise_per_m), and the low-score boxes a coasting track may take
+// (low_score_coast_s, low_score_gate).
 #include <gtest/gtest.h>
 
 #include <algorithm>
@@ -136,6 +137,53 @@ TEST(KalmanRangeNoise, AFarTrackFollowsAJumpLessThanANearOne) {
   EXPECT_NEAR(followed(1.0, 0.0), followed(20.0, 0.0), 1e-9);
   EXPECT_LT(followed(20.0, 0.25), 0.5 * followed(1.0, 0.25));
   EXPECT_GT(followed(20.0, 0.25), 0.0);
+}
+
+// A person walking at 1 m/s along x, seen with confident boxes at 0.0-0.4 s.
+Tracker walkingTrack(const TrackerConfig& config) {
+  Tracker tracker(config);
+  for (int i = 0; i < 5; ++i) tracker.update(frame(0.1 * i, {person(0.1 * i, 0.0)}), nullptr);
+  return tracker;
+}
+
+TEST(LowScoreStage, ACoastingTrackTakesAnUnsureBoxOnItsPrediction) {
+  TrackerConfig config;
+  config.low_score_coast_s = 1.0;
+  config.low_score_gate = 0.5;
+  for (const bool enabled : {false, true}) {
+    Tracker tracker = walkingTrack(enabled ? config : TrackerConfig{});
+    const int id = tracker.tracks().at(0).id();
+    tracker.update(frame(0.5, {}), nullptr);  // missed once: coasting
+    tracker.update(frame(0.6, {person(0.6, 0.0, 0.3)}), nullptr);
+    ASSERT_EQ(tracker.tracks().size(), 1u) << "an unsure box starts no track";
+    EXPECT_EQ(tracker.tracks()[0].id(), id);
+    EXPECT_EQ(tracker.tracks()[0].missed(), enabled ? 0 : 2) << "enabled " << enabled;
+  }
+}
+
+TEST(LowScoreStage, AnUnsureBoxOutsideTheGateIsNotTaken) {
+  TrackerConfig config;
+  config.low_score_coast_s = 1.0;
+  config.low_score_gate = 0.5;
+  // 0.7 m off the prediction: inside the box gate (1 m) but not the low-score gate, both
+  // for a track seen last frame and for one coasting.
+  for (const double gate : {0.0, 0.5}) {
+    config.low_score_gate = gate;
+    Tracker seen = walkingTrack(config);
+    seen.update(frame(0.5, {person(0.5, 0.7, 0.3)}), nullptr);
+    EXPECT_EQ(seen.tracks().at(0).missed(), gate > 0.0 ? 1 : 0) << "gate " << gate;
+  }
+  Tracker coasting = walkingTrack(config);
+  coasting.update(frame(0.5, {}), nullptr);
+  coasting.update(frame(0.6, {person(0.6, 0.7, 0.3)}), nullptr);
+  EXPECT_EQ(coasting.tracks().at(0).missed(), 2);
+  // Unseen longer than low_score_coast_s, even a box on the prediction is not taken.
+  config.low_score_coast_s = 0.15;
+  Tracker lost = walkingTrack(config);
+  lost.update(frame(0.5, {}), nullptr);
+  lost.update(frame(0.6, {}), nullptr);
+  lost.update(frame(0.7, {person(0.7, 0.0, 0.3)}), nullptr);
+  EXPECT_EQ(lost.tracks().at(0).missed(), 3);
 }
 
 }  // namespace

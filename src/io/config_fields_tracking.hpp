@@ -27,6 +27,10 @@ void visitTracker(TrackerConfig& c, V& v) {
   v.field("low_score", c.low_score, "boxes scoring below this are dropped", kUnit);
   v.field("high_score", c.high_score,
           "boxes below this are matched second, to known tracks only, and start none", kUnit);
+  v.field("low_score_coast_s", c.low_score_coast_s,
+          "s, a track unseen this long may still take a low-score box", kNonNegative);
+  v.field("low_score_gate", c.low_score_gate,
+          "m, planar gate of low-score boxes around the prediction (0: box_gate)", kNonNegative);
   v.field("confirm_hits", c.confirm_hits, "detections before a track is reported", Range{1, 1000});
   v.field("confirm_score", c.confirm_score,
           "a track whose mean score is at least this is reported at once (0: off)", kUnit);

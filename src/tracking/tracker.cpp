@@ -45,12 +45,14 @@ double Tracker::stepSeconds(double stamp) {
 std::vector<std::pair<int, int>> Tracker::match(const std::vector<Measurement>& meas,
                                                 const std::vector<int>& detections,
                                                 const std::vector<int>& tracks, double dt,
-                                                double stamp) const {
+                                                double stamp, bool second_stage) const {
   std::vector<TrackCandidate> candidates;
   candidates.reserve(tracks.size());
   for (const int i : tracks) {
     const Track& t = tracks_[static_cast<std::size_t>(i)];
-    candidates.push_back(candidateOf(t, stamp));
+    // The second stage's gate is not grown with the time unseen (low_score_gate).
+    candidates.push_back(second_stage ? TrackCandidate{t.expected(), t.velocity().norm()}
+                                      : candidateOf(t, stamp));
   }
   std::vector<FeatureInput> inputs;
   inputs.reserve(detections.size());
@@ -59,15 +61,18 @@ std::vector<std::pair<int, int>> Tracker::match(const std::vector<Measurement>& 
     inputs.push_back(featureOf(m));
   }
   std::vector<std::pair<int, int>> pairs;
-  for (const auto& [ti, dj] : associate(association_, candidates, inputs, dt))
+  AssociationConfig association = association_;
+  if (second_stage && config_.low_score_gate > 0.0) association.box_gate = config_.low_score_gate;
+  for (const auto& [ti, dj] : associate(association, candidates, inputs, dt))
     pairs.emplace_back(tracks[static_cast<std::size_t>(ti)],
                        detections[static_cast<std::size_t>(dj)]);
   return pairs;
 }
 
 // Confident detections against every track first; then the unsure ones against the
-// tracks still unmatched that were seen more than once and last frame too: a coasting
-// track, its gate grown, would be dragged onto clutter.
+// tracks still unmatched that were seen more than once and last frame too (or within
+// low_score_coast_s), in the ungrown gate: a coasting track, its gate grown, would be
+// dragged onto clutter.
 std::vector<std::pair<int, int>> Tracker::matchInStages(const std::vector<Measurement>& meas,
                                                         double dt, double stamp) const {
   std::vector<int> high, low, all_tracks;
@@ -80,9 +85,11 @@ std::vector<std::pair<int, int>> Tracker::matchInStages(const std::vector<Measur
   for (const auto& p : pairs) taken[static_cast<std::size_t>(p.first)] = 1;
   std::vector<int> rest;
   for (std::size_t i = 0; i < tracks_.size(); ++i)
-    if (!taken[i] && tracks_[i].hits() >= 2 && tracks_[i].missed() == 0)
+    if (!taken[i] && tracks_[i].hits() >= 2 &&
+        (tracks_[i].missed() == 0 ||
+         stamp - tracks_[i].lastHit() <= config_.low_score_coast_s + stampSlack(period_.seconds())))
       rest.push_back(static_cast<int>(i));
-  for (const auto& p : match(meas, low, rest, dt, stamp)) pairs.push_back(p);
+  for (const auto& p : match(meas, low, rest, dt, stamp, true)) pairs.push_back(p);
   std::sort(pairs.begin(), pairs.end());
   return pairs;
 }

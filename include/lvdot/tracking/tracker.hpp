@@ -53,6 +53,15 @@ struct TrackerConfig {
   // detector is unsure of for a moment keeps their track, clutter gets none (ByteTrack).
   double low_score = 0.1;
   double high_score = 0.5;
+  // ... and to a track unseen for up to this long (s) too: in a burst of misses a learned
+  // detector's rare boxes on the person score low, and a coasting track that takes them
+  // keeps its place. 0: tracks seen last frame only.
+  double low_score_coast_s = 0.0;
+  // m, the planar gate of that second stage, around the prediction and not grown with the
+  // time unseen: an unsure box must lie where the track is expected, so that clutter or a
+  // neighbour's box cannot drag it off (ByteTrack's stricter second match). 0: the
+  // association's box_gate.
+  double low_score_gate = 0.0;
   int confirm_hits = 1;  // detections before a track is reported at all
   // ... unless the mean score of its detections is at least this: a person the detector is
   // sure of is reported from the first box (clutter scores low). 0: off.
@@ -113,8 +122,8 @@ class Tracker {
   double stepSeconds(double stamp);
   std::vector<std::pair<int, int>> match(const std::vector<Measurement>& meas,
                                          const std::vector<int>& detections,
-                                         const std::vector<int>& tracks, double dt,
-                                         double stamp) const;
+                                         const std::vector<int>& tracks, double dt, double stamp,
+                                         bool fixed_gate = false) const;
   std::vector<std::pair<int, int>> matchInStages(const std::vector<Measurement>& meas, double dt,
                                                  double stamp) const;
   bool clearForBirth(const Measurement& m) const;
