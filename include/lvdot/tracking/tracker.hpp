@@ -123,7 +123,7 @@ class Tracker {
   std::vector<std::pair<int, int>> match(const std::vector<Measurement>& meas,
                                          const std::vector<int>& detections,
                                          const std::vector<int>& tracks, double dt, double stamp,
-                                         bool fixed_gate = false) const;
+                                         bool second_stage = false) const;
   std::vector<std::pair<int, int>> matchInStages(const std::vector<Measurement>& meas, double dt,
                                                  double stamp) const;
   bool clearForBirth(const Measurement& m) const;
