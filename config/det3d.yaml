@@ -4,9 +4,10 @@
 # in plain view need it; without it they are off and the rest applies.)
 # A learned detector misses people in bursts and reports clutter and duplicates. Measured on
 # the noisy det3d.jsonl of `lvdot sim` (office, corridor, crowd, moving_robot; 20 s each;
-# `lvdot eval --all-obstacles`, IoU 0.3), fresh held-out seeds 91-95 (102 true tracks): MOTA
-# 0.946 with 9 identity switches, against 0.678 / 543 for the AB3DMOT baseline (`--tracker
-# ab3dmot`) and 0.998 / 3 on the same boxes without noise. Tables and commands in
+# `lvdot eval --all-obstacles`, IoU 0.3), held-out seeds 91-95 / 101-105 (102 / 98 true
+# tracks): MOTA 0.946 / 0.936 with 5 / 9 identity switches, against 0.678 / 0.653 with 543 /
+# 551 for the AB3DMOT baseline (`--tracker ab3dmot`) and 0.998 / 0.998 with 2 / 3 on the same
+# boxes without noise. Tables and commands in
 # docs/benchmarks.md.
 tracker:
   max_coast_seconds: 2.0  # keep a lost person's track through a burst of misses
@@ -24,7 +25,6 @@ association:
   box_gate: 0.8           # m, planar centre gate of a box against the prediction
   box_gate_per_second: 0.8
   box_gate_from_last_seen: true  # an unseen person may have stopped: gate the whole way
-  unmatched_cost: 1.2     # two poor pairs do not beat one good pair and a new track
   box_unseen_weight: 0.25 # a track seen just now explains a box better than a coasting one
   box_max_height_change: 0.35  # a cart (0.9 m tall) is no person (1.5-1.9 m)
 kalman:                   # boxes jitter more than clusters: smoother, near constant velocity

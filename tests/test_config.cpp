@@ -165,4 +165,5 @@ TEST(Config, ShippedFilesLoad) {
   EXPECT_DOUBLE_EQ(det3d.association.box_max_height_change, 0.35);
   EXPECT_DOUBLE_EQ(det3d.tracker.low_score_coast_s, 1.0);
   EXPECT_DOUBLE_EQ(det3d.tracker.low_score_gate, 0.5);
+  EXPECT_DOUBLE_EQ(det3d.association.unmatched_cost, 0.0);
 }
